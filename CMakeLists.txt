@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(aras VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ArasWarnings)
+include(ArasIdl)
+include(GNUInstallDirs)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+# Where installed and build-tree binaries find config/ (DDS profiles, YAML) by default.
+set(ARAS_SOURCE_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+
+enable_testing()
+find_package(GTest REQUIRED)
+
+aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
+
+add_subdirectory(components)
+add_subdirectory(tests)
+
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/aras)

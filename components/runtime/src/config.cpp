@@ -1,0 +1,159 @@
+#include "aras/runtime/config.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace aras::runtime {
+namespace {
+
+std::string format_range(double min, double max) {
+  std::ostringstream out;
+  out << "[" << min << ", " << max << "]";
+  return out.str();
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::string path)
+    : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open configuration file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), path);
+}
+
+ConfigNode ConfigNode::from_string(const std::string& text, const std::string& origin) {
+  auto shared = std::make_shared<Shared>();
+  shared->file = origin;
+  try {
+    shared->root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
+                      e.msg);
+  }
+  if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
+  if (!shared->root.IsMap()) throw ConfigError(origin + ": top level must be a mapping");
+  YAML::Node root = shared->root;
+  return ConfigNode(std::move(shared), root, "");
+}
+
+std::string ConfigNode::full_key(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string ConfigNode::where(const std::string& key) const {
+  return shared_->file + ": " + full_key(key);
+}
+
+bool ConfigNode::has(const std::string& key) const { return node_[key].IsDefined(); }
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  YAML::Node value = node_[key];
+  if (!value.IsDefined()) throw ConfigError(where(key) + ": missing section");
+  if (!value.IsMap()) throw ConfigError(where(key) + ": must be a mapping");
+  shared_->used.insert(full_key(key));
+  return ConfigNode(shared_, value, full_key(key));
+}
+
+YAML::Node ConfigNode::required_scalar(const std::string& key) const {
+  YAML::Node value = node_[key];
+  if (!value.IsDefined()) throw ConfigError(where(key) + ": missing value");
+  if (!value.IsScalar()) throw ConfigError(where(key) + ": must be a single value");
+  shared_->used.insert(full_key(key));
+  return value;
+}
+
+double ConfigNode::to_number(const YAML::Node& value, const std::string& key) const {
+  const std::string& raw = value.Scalar();
+  char* end = nullptr;
+  const double parsed = std::strtod(raw.c_str(), &end);
+  if (raw.empty() || end != raw.c_str() + raw.size() || !std::isfinite(parsed)) {
+    throw ConfigError(where(key) + ": '" + raw + "' is not a finite number");
+  }
+  return parsed;
+}
+
+double ConfigNode::number(const std::string& key, double min, double max) const {
+  const double value = to_number(required_scalar(key), key);
+  if (value < min || value > max) {
+    throw ConfigError(where(key) + ": " + node_[key].Scalar() + " is out of range " +
+                      format_range(min, max));
+  }
+  return value;
+}
+
+double ConfigNode::number_or(const std::string& key, double fallback, double min,
+                             double max) const {
+  return has(key) ? number(key, min, max) : fallback;
+}
+
+std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min,
+                                 std::int64_t max) const {
+  const YAML::Node value = required_scalar(key);
+  const std::string& raw = value.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long parsed = std::strtoll(raw.c_str(), &end, 10);
+  if (raw.empty() || end != raw.c_str() + raw.size() || errno == ERANGE) {
+    throw ConfigError(where(key) + ": '" + raw + "' is not an integer");
+  }
+  if (parsed < min || parsed > max) {
+    throw ConfigError(where(key) + ": " + raw + " is out of range [" + std::to_string(min) + ", " +
+                      std::to_string(max) + "]");
+  }
+  return parsed;
+}
+
+std::int64_t ConfigNode::integer_or(const std::string& key, std::int64_t fallback,
+                                    std::int64_t min, std::int64_t max) const {
+  return has(key) ? integer(key, min, max) : fallback;
+}
+
+std::string ConfigNode::text(const std::string& key) const {
+  return required_scalar(key).Scalar();
+}
+
+std::string ConfigNode::text_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+std::string ConfigNode::choice(const std::string& key,
+                               const std::vector<std::string>& allowed) const {
+  const std::string value = text(key);
+  for (const auto& option : allowed) {
+    if (value == option) return value;
+  }
+  std::string list;
+  for (const auto& option : allowed) list += (list.empty() ? "" : ", ") + option;
+  throw ConfigError(where(key) + ": '" + value + "' is not one of " + list);
+}
+
+bool ConfigNode::flag_or(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const std::string value = text(key);
+  if (value == "true") return true;
+  if (value == "false") return false;
+  throw ConfigError(where(key) + ": '" + value + "' is not true or false");
+}
+
+void ConfigNode::check_unused(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsMap()) return;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const std::string full = path.empty() ? key : path + "." + key;
+    if (shared_->used.count(full) == 0) {
+      throw ConfigError(shared_->file + ": " + full + ": unknown key");
+    }
+    check_unused(entry.second, full);
+  }
+}
+
+void ConfigNode::finish() const { check_unused(shared_->root, ""); }
+
+}  // namespace aras::runtime

@@ -1,0 +1,23 @@
+// Writes a DDS sample as JSON through the type's TypeObject (generated from the IDL by
+// fastddsgen -typeobject), so that field names are exactly the IDL's and no topic needs code here.
+#pragma once
+
+#include <string>
+
+#include <fastrtps/types/DynamicData.h>
+#include <fastrtps/types/DynamicTypePtr.h>
+
+#include "aras/topic/json_writer.hpp"
+
+namespace aras::topic {
+
+// Registers the TypeObjects of every IDL file (idempotent).
+void register_bus_types();
+
+// The dynamic type of a registered IDL type, e.g. "aras::msg::Imu"; nullptr if unknown.
+eprosima::fastrtps::types::DynamicType_ptr dynamic_type_of(const std::string& type_name);
+
+void write_json(JsonWriter& out, eprosima::fastrtps::types::DynamicData& sample,
+                const eprosima::fastrtps::types::DynamicType_ptr& type);
+
+}  // namespace aras::topic

@@ -1,0 +1,400 @@
+// aras-topic: inspect the ARAS bus the way `ros2 topic` inspects a ROS graph.
+//   aras-topic list [--wait S] [--json]
+//   aras-topic echo TOPIC [--count N] [--json] [--timeout S]
+//   aras-topic hz TOPIC [--window N] [--duration S] [--json]
+// Common options: --dds-profiles FILE, --domain ID (default: $ARAS_DDS_PROFILES, $ARAS_DOMAIN_ID).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastrtps/types/DynamicDataFactory.h>
+#include <fastrtps/types/DynamicPubSubType.h>
+
+#include "aras/runtime/bus.hpp"
+#include "aras/runtime/clock.hpp"
+#include "aras/runtime/node.hpp"
+#include "aras/topic/json_writer.hpp"
+#include "aras/topic/rate_meter.hpp"
+#include "dynamic_json.hpp"
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+namespace types = eprosima::fastrtps::types;
+using aras::runtime::monotonic_ns;
+using aras::topic::JsonWriter;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr const char* kUsage =
+    "usage: aras-topic list [--wait S] [--json]\n"
+    "       aras-topic echo TOPIC [--count N] [--json] [--timeout S]\n"
+    "       aras-topic hz TOPIC [--window N] [--duration S] [--json]\n"
+    "common options: --dds-profiles FILE  --domain ID\n";
+
+struct Arguments {
+  std::string command;
+  std::string topic;
+  bool json = false;
+  std::optional<std::uint64_t> count;
+  std::optional<double> timeout;   // [s]
+  std::optional<double> duration;  // [s]
+  double wait = 1.0;               // [s]
+  std::size_t window = 100;
+  std::optional<std::string> dds_profiles;
+  std::optional<std::uint32_t> domain;
+};
+
+double parse_number(const std::string& flag, const std::string& text, double min, double max) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= min && value <= max)) {
+    throw UsageError(flag + ": '" + text + "' is not a number in [" + std::to_string(min) + ", " +
+                     std::to_string(max) + "]");
+  }
+  return value;
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments args;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(arg + ": missing value");
+      return argv[++i];
+    };
+    if (arg == "--json") {
+      args.json = true;
+    } else if (arg == "--count") {
+      args.count = static_cast<std::uint64_t>(parse_number(arg, next(), 1, 1e12));
+    } else if (arg == "--timeout") {
+      args.timeout = parse_number(arg, next(), 0.0, 1e6);
+    } else if (arg == "--duration") {
+      args.duration = parse_number(arg, next(), 0.0, 1e6);
+    } else if (arg == "--wait") {
+      args.wait = parse_number(arg, next(), 0.0, 600.0);
+    } else if (arg == "--window") {
+      args.window = static_cast<std::size_t>(parse_number(arg, next(), 1, 1e6));
+    } else if (arg == "--dds-profiles") {
+      args.dds_profiles = next();
+    } else if (arg == "--domain") {
+      args.domain = static_cast<std::uint32_t>(parse_number(arg, next(), 0, 232));
+    } else if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError("unknown option " + arg);
+    } else {
+      positional.push_back(arg);
+    }
+  }
+  if (positional.empty()) throw UsageError("missing command");
+  args.command = positional[0];
+  if (args.command == "list") {
+    if (positional.size() != 1) throw UsageError("list takes no topic");
+  } else if (args.command == "echo" || args.command == "hz") {
+    if (positional.size() != 2) throw UsageError(args.command + " needs exactly one TOPIC");
+    args.topic = positional[1];
+    if (aras::runtime::find_bus_topic(args.topic) == nullptr) {
+      throw UsageError("'" + args.topic + "' is not a topic of the ARAS bus (see aras-topic list)");
+    }
+  } else {
+    throw UsageError("unknown command '" + args.command + "'");
+  }
+  return args;
+}
+
+aras::runtime::NodeOptions participant_options(const Arguments& args) {
+  aras::runtime::NodeOptions options = aras::runtime::load_node_options(
+      aras::runtime::ConfigNode::from_string("", "(defaults)"), "topic-tool");
+  if (args.dds_profiles) options.dds_profiles_file = *args.dds_profiles;
+  if (args.domain) options.domain_id = *args.domain;
+  return options;
+}
+
+// Counts the live writers and readers of every topic seen by discovery.
+class DiscoveryListener : public dds::DomainParticipantListener {
+ public:
+  struct Endpoints {
+    std::string type_name;
+    std::map<eprosima::fastrtps::rtps::GUID_t, bool> writers;
+    std::map<eprosima::fastrtps::rtps::GUID_t, bool> readers;
+  };
+
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    record(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           info.status != Status::REMOVED_WRITER, true);
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
+    record(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+           info.status != Status::REMOVED_READER, false);
+  }
+  std::map<std::string, Endpoints> snapshot() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return topics_;
+  }
+
+ private:
+  void record(const std::string& topic, const std::string& type,
+              const eprosima::fastrtps::rtps::GUID_t& guid, bool alive, bool writer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Endpoints& endpoints = topics_[topic];
+    endpoints.type_name = type;
+    auto& side = writer ? endpoints.writers : endpoints.readers;
+    if (alive) {
+      side[guid] = true;
+    } else {
+      side.erase(guid);
+    }
+  }
+  std::mutex mutex_;
+  std::map<std::string, Endpoints> topics_;
+};
+
+int run_list(const Arguments& args) {
+  // Writers announce their TypeObjects; Fast DDS 2.9 crashes resolving a remote type whose
+  // sequence members it has never seen unless the local registry already holds them.
+  aras::topic::register_bus_types();
+  DiscoveryListener listener;
+  dds::DomainParticipant* participant =
+      aras::runtime::create_participant(participant_options(args), &listener);
+  const std::uint64_t until = monotonic_ns() + static_cast<std::uint64_t>(args.wait * 1e9);
+  while (!g_stop.load() && monotonic_ns() < until) {
+    timespec pause{0, 20'000'000};
+    nanosleep(&pause, nullptr);
+  }
+  const auto seen = listener.snapshot();
+  participant->set_listener(nullptr);
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+
+  auto counts = [&](const std::string& topic) {
+    const auto found = seen.find(topic);
+    if (found == seen.end()) return std::pair<std::size_t, std::size_t>{0, 0};
+    return std::pair{found->second.writers.size(), found->second.readers.size()};
+  };
+  std::vector<std::string> extra;
+  for (const auto& [topic, endpoints] : seen) {
+    if (aras::runtime::find_bus_topic(topic) == nullptr &&
+        (!endpoints.writers.empty() || !endpoints.readers.empty())) {
+      extra.push_back(topic);
+    }
+  }
+  if (args.json) {
+    for (const auto& topic : aras::runtime::kBusTopics) {
+      JsonWriter out;
+      const auto [writers, readers] = counts(std::string(topic.name));
+      out.begin_object();
+      out.key("topic");
+      out.value(topic.name);
+      out.key("type");
+      out.value(topic.type_name);
+      out.key("producer");
+      out.value(topic.producer);
+      out.key("rate_hz");
+      out.value(topic.rate_hz);
+      out.key("qos");
+      out.value(aras::runtime::to_string(topic.qos));
+      out.key("writers");
+      out.value(static_cast<std::uint64_t>(writers));
+      out.key("readers");
+      out.value(static_cast<std::uint64_t>(readers));
+      out.end_object();
+      std::cout << out.str() << "\n";
+    }
+    for (const auto& topic : extra) {
+      JsonWriter out;
+      const auto [writers, readers] = counts(topic);
+      out.begin_object();
+      out.key("topic");
+      out.value(topic);
+      out.key("type");
+      out.value(seen.at(topic).type_name);
+      out.key("writers");
+      out.value(static_cast<std::uint64_t>(writers));
+      out.key("readers");
+      out.value(static_cast<std::uint64_t>(readers));
+      out.end_object();
+      std::cout << out.str() << "\n";
+    }
+    return 0;
+  }
+  std::printf("%-22s %-28s %8s  %-9s %7s %7s  %s\n", "TOPIC", "TYPE", "RATE", "QOS", "WRITERS",
+              "READERS", "PRODUCER");
+  for (const auto& topic : aras::runtime::kBusTopics) {
+    const auto [writers, readers] = counts(std::string(topic.name));
+    std::printf("%-22s %-28s %5.0f Hz  %-9s %7zu %7zu  %s\n", std::string(topic.name).c_str(),
+                std::string(topic.type_name).c_str(), topic.rate_hz,
+                std::string(aras::runtime::to_string(topic.qos)).c_str(), writers, readers,
+                std::string(topic.producer).c_str());
+  }
+  for (const auto& topic : extra) {
+    const auto [writers, readers] = counts(topic);
+    std::printf("%-22s %-28s %8s  %-9s %7zu %7zu  (not an ARAS bus topic)\n", topic.c_str(),
+                seen.at(topic).type_name.c_str(), "-", "-", writers, readers);
+  }
+  return 0;
+}
+
+// A reader of one bus topic with its own QoS profile and the IDL type obtained by introspection.
+class DynamicReader {
+ public:
+  explicit DynamicReader(const Arguments& args) {
+    const auto* info = aras::runtime::find_bus_topic(args.topic);
+    type_ = aras::topic::dynamic_type_of(std::string(info->type_name));
+    if (!type_) throw std::runtime_error("no type information for " + std::string(info->type_name));
+    participant_ = aras::runtime::create_participant(participant_options(args));
+    dds::TypeSupport support(new types::DynamicPubSubType(type_));
+    support.register_type(participant_);
+    topic_ = participant_->create_topic(args.topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (topic_ == nullptr || subscriber_ == nullptr) {
+      throw std::runtime_error("cannot create topic " + args.topic);
+    }
+    reader_ = subscriber_->create_datareader_with_profile(topic_, args.topic, &listener_);
+    if (reader_ == nullptr) {
+      throw std::runtime_error("no usable data_reader profile '" + args.topic + "'");
+    }
+    data_ = types::DynamicDataFactory::get_instance()->create_data(type_);
+  }
+  ~DynamicReader() {
+    types::DynamicDataFactory::get_instance()->delete_data(data_);
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+
+  // Waits up to `wait_ns` for a sample; true with data() filled when one arrived.
+  bool next(std::uint64_t wait_ns) {
+    dds::SampleInfo info;
+    while (true) {
+      if (reader_->take_next_sample(data_, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) return true;
+        continue;
+      }
+      if (wait_ns == 0) return false;
+      const eprosima::fastrtps::Duration_t wait(0, static_cast<std::uint32_t>(wait_ns));
+      if (!reader_->wait_for_unread_message(wait)) return false;
+      wait_ns = 0;
+    }
+  }
+  types::DynamicData& data() { return *data_; }
+  const types::DynamicType_ptr& type() const { return type_; }
+
+ private:
+  types::DynamicType_ptr type_;
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Topic* topic_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  dds::DataReader* reader_ = nullptr;
+  dds::DataReaderListener listener_;  // no-op: keeps Fast DDS from calling a null listener
+  types::DynamicData* data_ = nullptr;
+};
+
+int run_echo(const Arguments& args) {
+  DynamicReader reader(args);
+  const std::uint64_t start = monotonic_ns();
+  std::uint64_t printed = 0;
+  JsonWriter out(!args.json);
+  while (!g_stop.load()) {
+    if (args.timeout && monotonic_ns() - start > static_cast<std::uint64_t>(*args.timeout * 1e9)) {
+      std::fprintf(stderr, "aras-topic: %s: %llu of %llu samples within %.1f s\n",
+                   args.topic.c_str(), static_cast<unsigned long long>(printed),
+                   static_cast<unsigned long long>(args.count.value_or(1)), *args.timeout);
+      return 1;
+    }
+    if (!reader.next(100'000'000)) continue;
+    out.clear();
+    aras::topic::write_json(out, reader.data(), reader.type());
+    std::cout << out.str() << (args.json ? "\n" : "\n---\n") << std::flush;
+    if (args.count && ++printed >= *args.count) break;
+  }
+  return 0;
+}
+
+int run_hz(const Arguments& args) {
+  DynamicReader reader(args);
+  aras::topic::RateMeter meter(args.window);
+  const std::uint64_t start = monotonic_ns();
+  std::uint64_t next_report = start + 1'000'000'000ULL;
+  while (!g_stop.load()) {
+    const std::uint64_t now = monotonic_ns();
+    if (args.duration && now - start >= static_cast<std::uint64_t>(*args.duration * 1e9)) break;
+    if (reader.next(std::min<std::uint64_t>(next_report - std::min(next_report, now) + 1,
+                                            100'000'000))) {
+      meter.on_sample(monotonic_ns());
+    }
+    if (monotonic_ns() < next_report) continue;
+    next_report += 1'000'000'000ULL;
+    const auto stats = meter.stats();
+    if (args.json) {
+      JsonWriter out;
+      out.begin_object();
+      out.key("topic");
+      out.value(args.topic);
+      out.key("rate_hz");
+      out.value(stats.rate);
+      out.key("min_period");
+      out.value(stats.min_period);
+      out.key("max_period");
+      out.value(stats.max_period);
+      out.key("std_period");
+      out.value(stats.std_period);
+      out.key("window");
+      out.value(static_cast<std::uint64_t>(stats.intervals));
+      out.key("samples");
+      out.value(meter.samples());
+      out.end_object();
+      std::cout << out.str() << "\n" << std::flush;
+    } else if (stats.intervals == 0) {
+      std::printf("%s: no new samples\n", args.topic.c_str());
+    } else {
+      std::printf("%s: average rate %.3f Hz  min %.4f s  max %.4f s  std dev %.5f s  window %zu\n",
+                  args.topic.c_str(), stats.rate, stats.min_period, stats.max_period,
+                  stats.std_period, stats.intervals);
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    const Arguments args = parse(argc, argv);
+    if (args.command == "list") return run_list(args);
+    if (args.command == "echo") return run_echo(args);
+    return run_hz(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "aras-topic: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aras-topic: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,40 @@
+add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp)
+target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
+target_compile_definitions(runtime_unit_tests PRIVATE
+  ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
+  ARAS_VEHICLE_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/vehicle_participant.xml")
+aras_project_warnings(runtime_unit_tests)
+gtest_discover_tests(runtime_unit_tests PROPERTIES ENVIRONMENT "ARAS_DOMAIN_ID=11")
+
+add_executable(bus_probe bus_probe.cpp)
+target_link_libraries(bus_probe PRIVATE aras_runtime)
+aras_project_warnings(bus_probe)
+
+# Multi-process: two processes exchange a topic; the publisher is SIGKILLed; the subscriber must
+# report the deadline miss within 3 periods and the writer's loss in under a second.
+add_test(NAME runtime.publisher_killed
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
+                 $<TARGET_FILE:bus_probe> publisher_killed)
+add_test(NAME runtime.systemd_notify_and_sigterm
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
+                 $<TARGET_FILE:bus_probe> systemd)
+add_test(NAME runtime.bad_config_exits_before_bus
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
+                 $<TARGET_FILE:bus_probe> bad_config)
+add_test(NAME runtime.startup_timeout
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
+                 $<TARGET_FILE:bus_probe> startup_timeout)
+set_tests_properties(runtime.publisher_killed runtime.systemd_notify_and_sigterm
+                     runtime.bad_config_exits_before_bus runtime.startup_timeout
+                     PROPERTIES TIMEOUT 60)
+set_property(TEST runtime.publisher_killed PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=12")
+set_property(TEST runtime.systemd_notify_and_sigterm PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=13")
+set_property(TEST runtime.bad_config_exits_before_bus PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=14")
+set_property(TEST runtime.startup_timeout PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=15")
+
+add_test(NAME runtime.bus_documentation_matches_code
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bus_doc_test.py
+                 $<TARGET_FILE:aras-topic> ${CMAKE_SOURCE_DIR}/README.md
+                 ${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml)
+set_tests_properties(runtime.bus_documentation_matches_code PROPERTIES
+                     ENVIRONMENT "ARAS_DOMAIN_ID=17" TIMEOUT 60)

@@ -1,0 +1,93 @@
+// Test helper process for the runtime's multi-process tests, built on the real node runtime:
+//   bus_probe pub [--rate HZ] [--config FILE]   publishes aras/sensor/imu at HZ
+//   bus_probe sub [--config FILE]               subscribes to aras/sensor/imu and prints one JSON
+//                                               line per freshness change of that input
+// Both exit 2 with a one-line error on a bad configuration, before joining the bus.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "aras/msg/sensorPubSubTypes.h"
+#include "aras/runtime/node.hpp"
+
+namespace {
+
+using aras::runtime::ConfigNode;
+using aras::runtime::InputStatus;
+using aras::runtime::Node;
+
+int run(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bus_probe pub|sub [--rate HZ] [--config FILE]\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  double rate = 100.0;
+  std::string config_file;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--rate" && i + 1 < argc) {
+      rate = std::atof(argv[++i]);
+    } else if (arg == "--config" && i + 1 < argc) {
+      config_file = argv[++i];
+    } else {
+      std::fprintf(stderr, "bus_probe: unknown argument %s\n", arg.c_str());
+      return 2;
+    }
+  }
+  const ConfigNode config = config_file.empty() ? ConfigNode::from_string("", "(defaults)")
+                                                : ConfigNode::load_file(config_file);
+  auto options = aras::runtime::load_node_options(config, "probe_" + mode);
+  config.finish();
+
+  Node node(options);
+  if (mode == "pub") {
+    auto& imu = node.advertise<aras::msg::ImuPubSubType>("aras/sensor/imu");
+    aras::msg::Imu sample;
+    sample.rates_valid(true);
+    sample.accel_valid(true);
+    node.every(1.0 / rate, [&] {
+      const double t = aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+      sample.header().stamp_ns(0);
+      sample.yaw_rate(0.2 * std::sin(t));
+      sample.accel_z(9.81);
+      imu.publish(sample);
+    });
+  } else if (mode == "sub") {
+    node.subscribe<aras::msg::ImuPubSubType>("aras/sensor/imu", nullptr);
+    node.on_input_change([](const InputStatus& status) {
+      std::printf(
+          "{\"event\":\"input\",\"stamp_ns\":%llu,\"topic\":\"%s\",\"received\":%s,"
+          "\"stale\":%s,\"reason\":\"%s\",\"age\":%.6f,\"writers\":%u,\"samples\":%llu}\n",
+          static_cast<unsigned long long>(aras::runtime::monotonic_ns()), status.topic.c_str(),
+          status.received ? "true" : "false", status.stale ? "true" : "false",
+          status.reason.c_str(), status.age, status.writers,
+          static_cast<unsigned long long>(status.samples));
+      std::fflush(stdout);
+    });
+  } else {
+    std::fprintf(stderr, "bus_probe: unknown mode %s\n", mode.c_str());
+    return 2;
+  }
+  std::printf("{\"event\":\"ready\",\"stamp_ns\":%llu}\n",
+              static_cast<unsigned long long>(aras::runtime::monotonic_ns()));
+  std::fflush(stdout);
+  const int code = node.spin();
+  std::printf("{\"event\":\"stopped\"}\n");
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const aras::runtime::ConfigError& e) {
+    std::fprintf(stderr, "bus_probe: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bus_probe: %s\n", e.what());
+    return 1;
+  }
+}

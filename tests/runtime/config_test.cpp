@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "aras/runtime/config.hpp"
+#include "aras/runtime/node.hpp"
+
+namespace aras::runtime {
+namespace {
+
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ReadsValuesWithinRange) {
+  const auto config = ConfigNode::from_string(
+      "planner:\n  rate: 10\n  name: cw\n  warm_start: true\n  nodes: 120\n", "cw.yaml");
+  const auto planner = config.child("planner");
+  EXPECT_DOUBLE_EQ(planner.number("rate", 0.1, 100), 10.0);
+  EXPECT_EQ(planner.text("name"), "cw");
+  EXPECT_TRUE(planner.flag_or("warm_start", false));
+  EXPECT_EQ(planner.integer("nodes", 100, 1000), 120);
+  EXPECT_DOUBLE_EQ(planner.number_or("absent", 2.5, 0, 10), 2.5);
+  EXPECT_NO_THROW(config.finish());
+}
+
+TEST(Config, MissingFileNamesTheFile) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/nonexistent/cw.yaml"); }),
+            "/nonexistent/cw.yaml: cannot open configuration file");
+}
+
+TEST(Config, SyntaxErrorNamesFileAndLine) {
+  const std::string error =
+      error_of([] { ConfigNode::from_string("a: 1\nb: [1, 2\n", "bad.yaml"); });
+  EXPECT_EQ(error.rfind("bad.yaml:", 0), 0u) << error;
+  EXPECT_NE(error.find("YAML syntax error"), std::string::npos) << error;
+}
+
+TEST(Config, OutOfRangeNamesFileKeyAndRange) {
+  const auto config = ConfigNode::from_string("planner:\n  rate: 0\n", "cw.yaml");
+  EXPECT_EQ(error_of([&] { config.child("planner").number("rate", 0.1, 100); }),
+            "cw.yaml: planner.rate: 0 is out of range [0.1, 100]");
+}
+
+TEST(Config, NotANumber) {
+  const auto config = ConfigNode::from_string("rate: fast\nnan: .nan\n", "cw.yaml");
+  EXPECT_EQ(error_of([&] { config.number("rate", 0, 1); }),
+            "cw.yaml: rate: 'fast' is not a finite number");
+  EXPECT_EQ(error_of([&] { config.number("nan", 0, 1); }),
+            "cw.yaml: nan: '.nan' is not a finite number");
+}
+
+TEST(Config, MissingKeyAndWrongShape) {
+  const auto config = ConfigNode::from_string("planner: 3\nlist: [1, 2]\n", "cw.yaml");
+  EXPECT_EQ(error_of([&] { config.number("rate", 0, 1); }), "cw.yaml: rate: missing value");
+  EXPECT_EQ(error_of([&] { config.child("planner"); }), "cw.yaml: planner: must be a mapping");
+  EXPECT_EQ(error_of([&] { config.number("list", 0, 1); }),
+            "cw.yaml: list: must be a single value");
+}
+
+TEST(Config, UnknownKeyIsRejectedWithItsPath) {
+  const auto config =
+      ConfigNode::from_string("planner:\n  rate: 10\n  rtae: 5\nother: 1\n", "cw.yaml");
+  config.child("planner").number("rate", 0, 100);
+  config.number("other", 0, 10);
+  EXPECT_EQ(error_of([&] { config.finish(); }), "cw.yaml: planner.rtae: unknown key");
+}
+
+TEST(Config, ChoiceAndFlag) {
+  const auto config = ConfigNode::from_string("profile: daring\nwarm: yes\n", "cw.yaml");
+  EXPECT_EQ(error_of([&] { config.choice("profile", {"novice", "normal", "expert"}); }),
+            "cw.yaml: profile: 'daring' is not one of novice, normal, expert");
+  EXPECT_EQ(error_of([&] { config.flag_or("warm", false); }),
+            "cw.yaml: warm: 'yes' is not true or false");
+}
+
+TEST(Config, NodeOptionsFromNodeSection) {
+  const auto config = ConfigNode::from_string(
+      "node:\n  health_period: 0.5\n  startup_timeout: 3\n  domain_id: 7\n", "road.yaml");
+  const NodeOptions options = load_node_options(config, "road");
+  EXPECT_EQ(options.component, "road");
+  EXPECT_DOUBLE_EQ(options.health_period, 0.5);
+  EXPECT_DOUBLE_EQ(options.startup_timeout, 3.0);
+  EXPECT_NO_THROW(config.finish());
+}
+
+TEST(Config, NodeOptionsRejectBadValues) {
+  const auto config = ConfigNode::from_string("node:\n  health_period: -1\n", "road.yaml");
+  EXPECT_EQ(error_of([&] { load_node_options(config, "road"); }),
+            "road.yaml: node.health_period: -1 is out of range [0.05, 60]");
+}
+
+}  // namespace
+}  // namespace aras::runtime

@@ -1,0 +1,140 @@
+// The shipped default profile file against the bus table: every topic has a writer and a reader
+// profile of its QoS class, and the participant can only talk over loopback.
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include "aras/runtime/bus.hpp"
+#include "aras/runtime/node.hpp"
+
+namespace aras::runtime {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+
+double seconds(const eprosima::fastrtps::Duration_t& d) { return d.seconds + d.nanosec * 1e-9; }
+
+class QosProfiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    ASSERT_EQ(factory->load_XML_profiles_file(ARAS_PROFILES_FILE), ReturnCode_t::RETCODE_OK);
+  }
+};
+
+TEST_F(QosProfiles, EveryBusTopicHasWriterAndReaderProfilesOfItsClass) {
+  NodeOptions options;
+  options.component = "qos_test";
+  options.dds_profiles_file = ARAS_PROFILES_FILE;
+  dds::DomainParticipant* participant = create_participant(options);
+  ASSERT_NE(participant, nullptr);
+  dds::Publisher* publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  dds::Subscriber* subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+
+  for (const TopicInfo& topic : kBusTopics) {
+    SCOPED_TRACE(std::string(topic.name));
+    dds::DataWriterQos writer;
+    dds::DataReaderQos reader;
+    ASSERT_EQ(publisher->get_datawriter_qos_from_profile(std::string(topic.name), writer),
+              ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(subscriber->get_datareader_qos_from_profile(std::string(topic.name), reader),
+              ReturnCode_t::RETCODE_OK);
+    EXPECT_EQ(writer.history().kind, dds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(writer.history().depth, 1);
+    EXPECT_EQ(reader.history().depth, 1);
+    // A killed writer must be noticed in well under a second.
+    EXPECT_EQ(writer.liveliness().kind, dds::AUTOMATIC_LIVELINESS_QOS);
+    EXPECT_LE(seconds(writer.liveliness().lease_duration), 0.5);
+    EXPECT_LE(seconds(writer.liveliness().lease_duration),
+              seconds(reader.liveliness().lease_duration));
+
+    const double period = 1.0 / topic.rate_hz;
+    switch (topic.qos) {
+      case QosClass::kPeriodic:
+        EXPECT_EQ(writer.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+        EXPECT_EQ(reader.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+        EXPECT_GE(seconds(reader.deadline().period), 2.0 * period - 1e-9);
+        EXPECT_LE(seconds(reader.deadline().period), 3.0 * period + 1e-9);
+        break;
+      case QosClass::kEvent:
+        EXPECT_EQ(writer.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+        EXPECT_EQ(reader.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+        EXPECT_LE(seconds(reader.deadline().period), 3.0 * period + 1e-9);
+        break;
+      case QosClass::kHealth:
+        EXPECT_EQ(writer.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+        EXPECT_EQ(writer.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+        EXPECT_EQ(reader.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+        break;
+    }
+    // The writer offers at least what the reader requests, or they would never match.
+    EXPECT_LE(seconds(writer.deadline().period), seconds(reader.deadline().period));
+  }
+  participant->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+}
+
+TEST_F(QosProfiles, DefaultParticipantIsLoopbackOnly) {
+  dds::DomainParticipantQos qos;
+  ASSERT_EQ(dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                "aras_participant", qos),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  bool has_shm = false;
+  bool has_udp = false;
+  for (const auto& transport : qos.transport().user_transports) {
+    if (auto udp =
+            std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+      has_udp = true;
+      EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+    } else if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(
+                   transport)) {
+      has_shm = true;
+    } else {
+      ADD_FAILURE() << "unexpected transport in the default profile";
+    }
+  }
+  EXPECT_TRUE(has_shm);
+  EXPECT_TRUE(has_udp);
+  const auto& builtin = qos.wire_protocol().builtin;
+  EXPECT_TRUE(builtin.metatrafficMulticastLocatorList.empty());
+  for (const auto& locator : builtin.metatrafficUnicastLocatorList) {
+    EXPECT_TRUE(eprosima::fastrtps::rtps::IPLocator::isLocal(locator));
+  }
+  for (const auto& locator : builtin.initialPeersList) {
+    EXPECT_TRUE(eprosima::fastrtps::rtps::IPLocator::isLocal(locator));
+  }
+  EXPECT_LT(seconds(builtin.discovery_config.leaseDuration), 1.0);
+}
+
+TEST_F(QosProfiles, VehicleParticipantProfileParsesAndIsNotLoopback) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(ARAS_VEHICLE_PROFILES_FILE), ReturnCode_t::RETCODE_OK);
+  dds::DomainParticipantQos qos;
+  ASSERT_EQ(factory->get_participant_qos_from_profile("aras_vehicle_participant", qos),
+            ReturnCode_t::RETCODE_OK);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_TRUE(qos.wire_protocol().builtin.metatrafficMulticastLocatorList.empty());
+  EXPECT_FALSE(qos.wire_protocol().builtin.initialPeersList.empty());
+}
+
+TEST_F(QosProfiles, MissingProfileFileIsAClearError) {
+  NodeOptions options;
+  options.component = "qos_test";
+  options.dds_profiles_file = "/nonexistent/profiles.xml";
+  try {
+    create_participant(options);
+    FAIL() << "expected NodeError";
+  } catch (const NodeError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/profiles.xml: cannot load Fast DDS XML profiles");
+  }
+}
+
+}  // namespace
+}  // namespace aras::runtime

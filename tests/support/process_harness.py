@@ -1,0 +1,80 @@
+"""Shared harness for the multi-process tests: start a process, read its stdout as JSON lines
+with a deadline, stop it. Standard library only (Debian's /usr/bin/python3)."""
+
+import json
+import os
+import queue
+import signal
+import subprocess
+import threading
+import time
+
+
+def monotonic_ns():
+    # Same clock (CLOCK_MONOTONIC) as Header::stamp_ns and the probes' event stamps.
+    return time.clock_gettime_ns(time.CLOCK_MONOTONIC)
+
+
+class Process:
+    """A child process whose stdout lines are collected by a thread."""
+
+    def __init__(self, args, env=None, name=None):
+        self.name = name or os.path.basename(args[0])
+        merged = dict(os.environ)
+        merged.update(env or {})
+        self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                     stdin=subprocess.DEVNULL, env=merged, text=True)
+        self.lines = queue.Queue()
+        self.stderr_lines = []
+        threading.Thread(target=self._pump, args=(self.proc.stdout, self.lines.put),
+                         daemon=True).start()
+        threading.Thread(target=self._pump, args=(self.proc.stderr, self.stderr_lines.append),
+                         daemon=True).start()
+
+    @staticmethod
+    def _pump(stream, sink):
+        for line in stream:
+            sink(line.rstrip("\n"))
+
+    def next_line(self, timeout):
+        try:
+            return self.lines.get(timeout=max(timeout, 0.0))
+        except queue.Empty:
+            return None
+
+    def wait_json(self, predicate, timeout, what):
+        """Returns the first JSON line satisfying predicate, or fails naming `what`."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            line = self.next_line(deadline - time.monotonic())
+            if line is None:
+                continue
+            try:
+                event = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            if predicate(event):
+                return event
+        raise AssertionError("%s: no %s within %.1f s; stderr: %s" %
+                             (self.name, what, timeout, " | ".join(self.stderr_lines[-5:])))
+
+    def signal(self, signum):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signum)
+
+    def wait(self, timeout):
+        return self.proc.wait(timeout=timeout)
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
