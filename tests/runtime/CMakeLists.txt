@@ -12,25 +12,17 @@ aras_project_warnings(bus_probe)
 
 # Multi-process: two processes exchange a topic; the publisher is SIGKILLed; the subscriber must
 # report the deadline miss within 3 periods and the writer's loss in under a second.
-add_test(NAME runtime.publisher_killed
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
-                 $<TARGET_FILE:bus_probe> publisher_killed)
-add_test(NAME runtime.systemd_notify_and_sigterm
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
-                 $<TARGET_FILE:bus_probe> systemd)
-add_test(NAME runtime.bad_config_exits_before_bus
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
-                 $<TARGET_FILE:bus_probe> bad_config)
-add_test(NAME runtime.startup_timeout
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
-                 $<TARGET_FILE:bus_probe> startup_timeout)
-set_tests_properties(runtime.publisher_killed runtime.systemd_notify_and_sigterm
-                     runtime.bad_config_exits_before_bus runtime.startup_timeout
-                     PROPERTIES TIMEOUT 60)
-set_property(TEST runtime.publisher_killed PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=12")
-set_property(TEST runtime.systemd_notify_and_sigterm PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=13")
-set_property(TEST runtime.bad_config_exits_before_bus PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=14")
-set_property(TEST runtime.startup_timeout PROPERTY ENVIRONMENT "ARAS_DOMAIN_ID=15")
+# Each scenario of node_process_test.py on its own DDS domain, so they can run in parallel.
+set(domain 12)
+foreach(scenario publisher_killed systemd_notify_and_sigterm bad_config_exits_before_bus
+                 startup_timeout)
+  add_test(NAME runtime.${scenario}
+           COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
+                   $<TARGET_FILE:bus_probe> ${scenario})
+  set_tests_properties(runtime.${scenario} PROPERTIES TIMEOUT 60
+                       ENVIRONMENT "ARAS_DOMAIN_ID=${domain}")
+  math(EXPR domain "${domain} + 1")
+endforeach()
 
 add_test(NAME runtime.bus_documentation_matches_code
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bus_doc_test.py

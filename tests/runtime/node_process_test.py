@@ -50,7 +50,7 @@ def publisher_killed(probe):
         sub.stop()
 
 
-def systemd(probe):
+def systemd_notify_and_sigterm(probe):
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "notify")
         sock = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
@@ -78,7 +78,7 @@ def systemd(probe):
             sock.close()
 
 
-def bad_config(probe):
+def bad_config_exits_before_bus(probe):
     with tempfile.TemporaryDirectory() as tmp:
         cases = {
             "unknown.yaml": ("node:\n  health_perod: 1\n", "node.health_perod: unknown key"),

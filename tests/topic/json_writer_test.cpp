@@ -41,6 +41,15 @@ TEST(JsonWriter, EscapesStrings) {
   EXPECT_EQ(json_quote("a\"b\\c\n\x01"), R"("a\"b\\c\n\u0001")");
 }
 
+TEST(JsonWriter, FieldWithStringLiteralIsAString) {
+  JsonWriter out;
+  out.begin_object();
+  out.field("level", "none");
+  out.field("count", std::uint64_t{2});
+  out.end_object();
+  EXPECT_EQ(out.str(), R"({"level":"none","count":2})");
+}
+
 TEST(JsonWriter, Indented) {
   JsonWriter out(true);
   out.begin_object();

@@ -335,7 +335,6 @@ void Node::publish_health(bool force) {
 
 int Node::spin() {
   const std::int64_t health_period_ns = s_to_ns(options_.health_period);
-  std::uint64_t next_input_check = monotonic_ns();
   std::uint64_t next_health = monotonic_ns();
 
   std::uint64_t watchdog_usec = 0;
@@ -347,9 +346,7 @@ int Node::spin() {
 
   while (!stop_.load()) {
     std::uint64_t now = monotonic_ns();
-    if (now >= next_input_check) {
-      next_input_check = now + kInputCheckPeriodNs;
-    }
+    const std::uint64_t next_input_check = now + kInputCheckPeriodNs;
     process_inputs();
     for (auto& timer : timers_) {
       if (now >= timer.next_ns) {

@@ -208,20 +208,13 @@ int run_list(const Arguments& args) {
       JsonWriter out;
       const auto [writers, readers] = counts(std::string(topic.name));
       out.begin_object();
-      out.key("topic");
-      out.value(topic.name);
-      out.key("type");
-      out.value(topic.type_name);
-      out.key("producer");
-      out.value(topic.producer);
-      out.key("rate_hz");
-      out.value(topic.rate_hz);
-      out.key("qos");
-      out.value(aras::runtime::to_string(topic.qos));
-      out.key("writers");
-      out.value(static_cast<std::uint64_t>(writers));
-      out.key("readers");
-      out.value(static_cast<std::uint64_t>(readers));
+      out.field("topic", topic.name);
+      out.field("type", topic.type_name);
+      out.field("producer", topic.producer);
+      out.field("rate_hz", topic.rate_hz);
+      out.field("qos", aras::runtime::to_string(topic.qos));
+      out.field("writers", static_cast<std::uint64_t>(writers));
+      out.field("readers", static_cast<std::uint64_t>(readers));
       out.end_object();
       std::cout << out.str() << "\n";
     }
@@ -229,14 +222,10 @@ int run_list(const Arguments& args) {
       JsonWriter out;
       const auto [writers, readers] = counts(topic);
       out.begin_object();
-      out.key("topic");
-      out.value(topic);
-      out.key("type");
-      out.value(seen.at(topic).type_name);
-      out.key("writers");
-      out.value(static_cast<std::uint64_t>(writers));
-      out.key("readers");
-      out.value(static_cast<std::uint64_t>(readers));
+      out.field("topic", topic);
+      out.field("type", seen.at(topic).type_name);
+      out.field("writers", static_cast<std::uint64_t>(writers));
+      out.field("readers", static_cast<std::uint64_t>(readers));
       out.end_object();
       std::cout << out.str() << "\n";
     }
@@ -352,20 +341,13 @@ int run_hz(const Arguments& args) {
     if (args.json) {
       JsonWriter out;
       out.begin_object();
-      out.key("topic");
-      out.value(args.topic);
-      out.key("rate_hz");
-      out.value(stats.rate);
-      out.key("min_period");
-      out.value(stats.min_period);
-      out.key("max_period");
-      out.value(stats.max_period);
-      out.key("std_period");
-      out.value(stats.std_period);
-      out.key("window");
-      out.value(static_cast<std::uint64_t>(stats.intervals));
-      out.key("samples");
-      out.value(meter.samples());
+      out.field("topic", args.topic);
+      out.field("rate_hz", stats.rate);
+      out.field("min_period", stats.min_period);
+      out.field("max_period", stats.max_period);
+      out.field("std_period", stats.std_period);
+      out.field("window", static_cast<std::uint64_t>(stats.intervals));
+      out.field("samples", meter.samples());
       out.end_object();
       std::cout << out.str() << "\n" << std::flush;
     } else if (stats.intervals == 0) {

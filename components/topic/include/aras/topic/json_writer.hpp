@@ -24,7 +24,16 @@ class JsonWriter {
   void value(std::uint64_t number);
   void value(bool flag);
   void value(std::string_view text);
+  // Without this a string literal would convert to bool.
+  void value(const char* text) { value(std::string_view(text)); }
   void null();
+
+  // key(name) then value(v), for the common case of a scalar member.
+  template <class T>
+  void field(std::string_view name, T v) {
+    key(name);
+    value(v);
+  }
 
   const std::string& str() const { return out_; }
   void clear();
