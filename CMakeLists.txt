@@ -20,6 +20,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 # Where installed and build-tree binaries find config/ (DDS profiles, YAML) by default.
 set(ARAS_SOURCE_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace aras::runtime {
@@ -140,6 +141,16 @@ bool ConfigNode::flag_or(const std::string& key, bool fallback) const {
   if (value == "true") return true;
   if (value == "false") return false;
   throw ConfigError(where(key) + ": '" + value + "' is not true or false");
+}
+
+void ConfigNode::skip(const std::string& key) const {
+  const std::function<void(const YAML::Node&, const std::string&)> mark =
+      [&](const YAML::Node& node, const std::string& path) {
+        shared_->used.insert(path);
+        if (!node.IsMap()) return;
+        for (const auto& entry : node) mark(entry.second, path + "." + entry.first.Scalar());
+      };
+  if (has(key)) mark(node_[key], full_key(key));
 }
 
 void ConfigNode::check_unused(const YAML::Node& node, const std::string& path) const {

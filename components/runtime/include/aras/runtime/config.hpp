@@ -44,6 +44,10 @@ class ConfigNode {
   std::string choice(const std::string& key, const std::vector<std::string>& allowed) const;
   bool flag_or(const std::string& key, bool fallback) const;
 
+  // Marks `key` and everything below it as read: it belongs to another loader (for a tool that
+  // reads only part of a node's file).
+  void skip(const std::string& key) const;
+
   // Throws for the first key anywhere in the file that no accessor has read.
   void finish() const;
 

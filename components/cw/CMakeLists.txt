@@ -1,0 +1,7 @@
+# Core: vehicle model, OCP, Ipopt solver, warning logic, options. No DDS.
+add_library(aras_cw_core STATIC src/preview_nlp.cpp src/preview_planner.cpp src/curve_warning.cpp
+                               src/options.cpp)
+target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(aras_cw_core PUBLIC aras_config PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
+aras_project_warnings(aras_cw_core)

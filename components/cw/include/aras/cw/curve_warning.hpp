@@ -1,0 +1,69 @@
+// The warning logic of paper 2.2: the rider is faster than the safe-optimal preview when the
+// plan's first values of longitudinal jerk turn sharply negative. Two thresholds give CAUTIONARY
+// and IMMINENT; hysteresis and a hold time keep the level from chattering. A rider already
+// slowing as the plan does sees a gentle initial jerk, so gets no warning.
+#pragma once
+
+#include <string>
+
+#include "aras/cw/types.hpp"
+
+namespace aras::cw {
+
+enum class WarningLevel { kNone, kCautionary, kImminent, kUnavailable };
+
+const char* to_string(WarningLevel level);
+
+struct WarningOptions {
+  double jerk_window = 0.3;          // initial jerk = mean j_x over the plan's first [s] >= 0
+  double cautionary_jerk = -3.0;     // initial jerk at or below: CAUTIONARY [m/s^3] < 0
+  double imminent_jerk = -5.0;       // initial jerk at or below: IMMINENT [m/s^3] < cautionary
+  double hysteresis = 1.0;           // a level clears this far above its threshold [m/s^3] > 0
+  double hold_time = 0.5;            // a raised level lasts at least this long [s] >= 0
+  // A plan that must leave the rider's envelope by more than this (envelope units) within the
+  // jerk window's horizon is IMMINENT whatever its jerk [-] > 0.
+  double imminent_excess = 0.05;
+  double excess_horizon = 3.0;       // how far ahead the excess is looked for [s] > 0
+  double recommendation_time = 0.5;  // recommended acceleration: plan a_x this far ahead [s]
+  double full_risk_jerk = -8.0;      // initial jerk of a 100 % risk index [m/s^3] < imminent
+  double curve_curvature = 0.002;    // |kappa| from which the road counts as a curve [1/m] > 0
+  double unavailable_after = 1.0;    // failed plans for this long make the warning UNAVAILABLE [s]
+};
+
+struct WarningDecision {
+  WarningLevel level = WarningLevel::kNone;
+  double initial_jerk = 0.0;        // mean j_x over the jerk window [m/s^3]
+  double risk_index = 0.0;          // 0..100 [%]
+  double distance_to_curve = -1.0;  // to the next curve start, 0 inside one, -1 none ahead [m]
+  double time_to_curve = -1.0;      // at the current speed, -1 none ahead [s]
+  double recommended_accel = 0.0;   // plan a_x after recommendation_time [m/s^2]
+  std::string reason;               // what set the level [-]
+};
+
+// Initial jerk of a plan: mean of j_x over its first `window` seconds (the first node for 0).
+double initial_jerk(const PreviewManoeuvre& plan, double window);
+
+class CurveWarning {
+ public:
+  explicit CurveWarning(const WarningOptions& options);
+
+  // One plan at monotonic time `now`. `road` gives the distance to the next curve when it
+  // knows it; otherwise the plan's own curvature does.
+  const WarningDecision& update(double now, const PreviewManoeuvre& plan, double speed,
+                                const RoadAhead& road);
+  // Inputs stale or invalid: UNAVAILABLE until the next update with a plan.
+  const WarningDecision& unavailable(double now, const std::string& reason);
+
+  const WarningDecision& decision() const { return decision_; }
+  const WarningOptions& options() const { return options_; }
+
+ private:
+  WarningLevel level_from(double jerk, double excess) const;
+
+  WarningOptions options_;
+  WarningDecision decision_;
+  double raised_at_ = -1e300;        // when the level last rose [s]
+  double first_failure_at_ = -1.0;   // start of the current run of failed plans, -1 none [s]
+};
+
+}  // namespace aras::cw

@@ -1,0 +1,71 @@
+// Plain data the curve-warning core exchanges with its node: no DDS here. Conventions are the
+// bus's: SI units, ISO 8855 (z up), so in a left curve kappa > 0, yaw rate > 0 and roll < 0.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace aras::cw {
+
+// The planner's initial condition (paper Eq. 3), from aras/state/vehicle and aras/road/ahead.
+struct VehicleState {
+  double speed = 0.0;      // u [m/s]
+  double accel_x = 0.0;    // a_x [m/s^2]
+  double yaw_rate = 0.0;   // omega_psi, + turning left [rad/s]
+  double yaw_accel = 0.0;  // a_psi [rad/s^2]
+  double roll = 0.0;       // phi, + leaning right [rad]
+  double roll_rate = 0.0;  // omega_phi [rad/s]
+  double offset = 0.0;     // n, from the driven lane's centre, + left [m]
+  double heading = 0.0;    // alpha, relative to the lane direction, + left [rad]
+};
+
+// The driven lane ahead: sample i lies i * spacing metres along the lane centre from `s`.
+struct RoadAhead {
+  double s = 0.0;                   // arc length of the vehicle along the lane centre [m]
+  double spacing = 1.0;             // between samples [m] > 0
+  std::vector<double> kappa;        // lane centre curvature, + left [1/m]
+  std::vector<double> b_left;       // lane centre to the usable left border, > 0 [m]
+  std::vector<double> b_right;      // lane centre to the usable right border, < 0 [m]
+  double distance_to_next_curve = -1.0;  // to the next curve start, -1 if none ahead [m]
+
+  double length() const {
+    return kappa.empty() ? 0.0 : spacing * static_cast<double>(kappa.size() - 1);
+  }
+};
+
+enum class PlanStatus {
+  kOk,        // solved within its caps
+  kDegraded,  // the solver failed or overran: last valid plan shifted to the new s
+  kFailed,    // no valid plan at all
+};
+
+// The safe-optimal preview manoeuvre on its nodes (all vectors of the same length).
+struct PreviewManoeuvre {
+  PlanStatus status = PlanStatus::kFailed;
+  double solve_time = 0.0;   // wall time of the solve [s]
+  int iterations = 0;        // solver iterations [-]
+  double cost = 0.0;         // objective [s]-equivalent [-]
+  std::vector<double> s;          // arc length along the lane centre, s[0] = plan start [m]
+  std::vector<double> t;          // time from the plan start [s]
+  std::vector<double> u;          // speed [m/s]
+  std::vector<double> a_x;        // longitudinal acceleration [m/s^2]
+  std::vector<double> j_x;        // longitudinal jerk [m/s^3]
+  std::vector<double> omega_psi;  // yaw rate [rad/s]
+  std::vector<double> a_psi;      // yaw acceleration [rad/s^2]
+  std::vector<double> j_psi;      // yaw jerk [rad/s^3]
+  std::vector<double> phi;        // roll, + right [rad]
+  std::vector<double> omega_phi;  // roll rate [rad/s]
+  std::vector<double> n;          // lateral offset, + left [m]
+  std::vector<double> alpha;      // relative heading, + left [rad]
+  std::vector<double> kappa;      // lane curvature used [1/m]
+  std::vector<double> b_left;     // lane limit used, left [m]
+  std::vector<double> b_right;    // lane limit used, right [m]
+  // Beyond the capability envelope, in envelope units: 0 while the rider can still be
+  // comfortable, > 0 when the plan must be harsher than the rider's envelope [-].
+  std::vector<double> envelope_excess;
+
+  std::size_t size() const { return s.size(); }
+  void resize(std::size_t nodes);
+};
+
+}  // namespace aras::cw

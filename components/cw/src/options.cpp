@@ -1,0 +1,101 @@
+#include "aras/cw/options.hpp"
+
+namespace aras::cw {
+
+using runtime::ConfigError;
+using runtime::ConfigNode;
+
+VehicleParameters load_vehicle(const ConfigNode& v) {
+  VehicleParameters p;
+  p.m = v.number("m", 50.0, 2000.0);
+  p.h = v.number("h", 0.1, 2.0);
+  p.rho_x = v.number("rho_x", 0.05, 2.0);
+  p.R = v.number("R", 0.1, 1.0);
+  p.r = v.number("r", 0.0, 0.3);
+  p.I_W = v.number("I_W", 0.0, 20.0);
+  p.g = v.number("g", 9.0, 10.0);
+  return p;
+}
+
+FrictionLimits load_friction(const ConfigNode& f) {
+  FrictionLimits limits;
+  limits.ax_max = f.number("ax_max", 1.0, 15.0);
+  limits.ay_max = f.number("ay_max", 1.0, 15.0);
+  return limits;
+}
+
+RiderProfile load_rider_profile(const std::string& name_or_file, const std::string& profiles_dir) {
+  const bool is_path = name_or_file.find('/') != std::string::npos ||
+                       (name_or_file.size() > 5 &&
+                        name_or_file.compare(name_or_file.size() - 5, 5, ".yaml") == 0);
+  const std::string file = is_path ? name_or_file : profiles_dir + "/" + name_or_file + ".yaml";
+  const ConfigNode profile = ConfigNode::load_file(file);
+  RiderProfile rider;
+  rider.name = profile.text("name");
+  rider.ax_brake_max = profile.number("ax_brake_max", 0.5, 12.0);
+  rider.ax_accel_max = profile.number("ax_accel_max", 0.5, 12.0);
+  rider.ay_max = profile.number("ay_max", 0.5, 12.0);
+  rider.jx_comfort = profile.number("jx_comfort", 0.5, 30.0);
+  rider.jpsi_comfort = profile.number("jpsi_comfort", 0.05, 10.0);
+  profile.finish();
+  return rider;
+}
+
+CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_dir) {
+  CwOptions o;
+  const ConfigNode planner = config.child("planner");
+  o.plan_rate = planner.number("rate", 0.5, 100.0);
+  PlannerOptions& p = o.planner;
+  p.nodes = static_cast<int>(planner.integer("nodes", 101, 1001));
+  p.min_horizon = planner.number("min_horizon", 20.0, 2000.0);
+  p.horizon_time = planner.number("horizon_time", 1.0, 60.0);
+  p.envelope_use = planner.number("envelope_use", 0.5, 0.995);
+  p.jerk_weight = planner.number("jerk_weight", 0.0, 100.0);
+  p.excess_weight = planner.number("excess_weight", 1.0, 1e6);
+  p.jerk_bound_factor = planner.number("jerk_bound_factor", 1.01, 20.0);
+  p.lane_margin = planner.number("lane_margin", 0.0, 5.0);
+  p.min_speed = planner.number("min_speed", 0.1, 20.0);
+  p.max_speed = planner.number("max_speed", 10.0, 150.0);
+  p.max_roll = planner.number("max_roll", 0.2, 1.4);
+  p.max_heading = planner.number("max_heading", 0.1, 1.4);
+  p.recovery_time = planner.number("recovery_time", 0.1, 10.0);
+  p.max_solve_time = planner.number("max_solve_time", 0.005, 10.0);
+  p.max_cold_solve_time = planner.number("max_cold_solve_time", 0.005, 60.0);
+  p.max_iterations = static_cast<int>(planner.integer("max_iterations", 1, 10000));
+  p.tolerance = planner.number("tolerance", 1e-10, 1e-1);
+  if (p.min_speed >= p.max_speed) {
+    throw ConfigError(planner.where("min_speed") + ": must be below planner.max_speed");
+  }
+
+  o.vehicle = load_vehicle(config.child("vehicle"));
+  o.friction = load_friction(config.child("friction"));
+  o.rider = load_rider_profile(config.text("rider_profile"), profiles_dir);
+  if (o.rider.ax_brake_max > o.friction.ax_max || o.rider.ax_accel_max > o.friction.ax_max ||
+      o.rider.ay_max > o.friction.ay_max) {
+    throw ConfigError(config.where("rider_profile") + ": the rider envelope of '" +
+                      o.rider.name + "' exceeds the friction limits");
+  }
+
+  const ConfigNode warning = config.child("warning");
+  WarningOptions& w = o.warning;
+  w.jerk_window = warning.number("jerk_window", 0.0, 2.0);
+  w.cautionary_jerk = warning.number("cautionary_jerk", -50.0, -0.1);
+  w.imminent_jerk = warning.number("imminent_jerk", -50.0, -0.1);
+  w.hysteresis = warning.number("hysteresis", 0.0, 20.0);
+  w.hold_time = warning.number("hold_time", 0.0, 10.0);
+  w.imminent_excess = warning.number("imminent_excess", 0.0, 10.0);
+  w.excess_horizon = warning.number("excess_horizon", 0.1, 30.0);
+  w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
+  w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
+  w.curve_curvature = warning.number("curve_curvature", 1e-5, 1.0);
+  w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);
+  if (w.imminent_jerk >= w.cautionary_jerk) {
+    throw ConfigError(warning.where("imminent_jerk") + ": must be below warning.cautionary_jerk");
+  }
+  if (w.full_risk_jerk >= w.imminent_jerk) {
+    throw ConfigError(warning.where("full_risk_jerk") + ": must be below warning.imminent_jerk");
+  }
+  return o;
+}
+
+}  // namespace aras::cw

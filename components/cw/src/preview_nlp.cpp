@@ -1,0 +1,336 @@
+#include "preview_nlp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+namespace aras::cw::detail {
+
+namespace {
+
+using Gradient = Eigen::Matrix<double, kNodeVariables, 1>;
+using Ad1 = Eigen::AutoDiffScalar<Gradient>;
+using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1, kNodeVariables, 1>>;
+
+constexpr double kInfinity = 2e19;  // Ipopt's default nlp_upper_bound_inf is 1e19
+
+// A defect row depends on its own state through the identity term as well.
+bool in_defect_row(const StageSparsity& sparsity, int state, int variable) {
+  return state == variable || sparsity.jacobian[kOutDynamics + state][variable];
+}
+
+}  // namespace
+
+StageSparsity::StageSparsity(const StageParameters& stage) {
+  // Random points inside the variables' working range, with curvature, away from kinks.
+  std::uint32_t seed = 12345u;
+  auto random = [&seed](double lo, double hi) {
+    seed = seed * 1664525u + 1013904223u;
+    return lo + (hi - lo) * static_cast<double>(seed >> 8) / static_cast<double>(1u << 24);
+  };
+  Ad2 z[kNodeVariables];
+  Ad2 out[kStageOutputs];
+  for (int trial = 0; trial < 4; ++trial) {
+    for (int j = 0; j < kNodeVariables; ++j) {
+      const double value = j == kSpeed ? random(5.0, 30.0) : random(0.1, 0.9);
+      z[j].value() = Ad1(value, kNodeVariables, j);
+      z[j].derivatives().setConstant(Ad1(0.0));
+      z[j].derivatives()(j) = Ad1(1.0);
+    }
+    stage_outputs(stage, z, random(0.005, 0.02), out);
+    for (int o = 0; o < kStageOutputs; ++o) {
+      for (int i = 0; i < kNodeVariables; ++i) {
+        if (out[o].derivatives()(i).value() != 0.0) jacobian[o][i] = true;
+        for (int j = 0; j <= i; ++j) {
+          if (out[o].derivatives()(i).derivatives()(j) != 0.0) hessian[i][j] = true;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < kNodeStates; ++i) {
+    for (int j = 0; j < kNodeVariables; ++j) defect_row_nonzeros[i] += in_defect_row(*this, i, j);
+  }
+  for (int c = 0; c < kPathConstraints; ++c) {
+    for (int j = 0; j < kNodeVariables; ++j) path_row_nonzeros[c] += jacobian[kOutEnvelope + c][j];
+  }
+  for (int i = 0; i < kNodeVariables; ++i) {
+    for (int j = 0; j <= i; ++j) hessian_nonzeros += hessian[i][j];
+  }
+}
+
+NlpDimensions::NlpDimensions(int node_count, const StageSparsity& sparsity)
+    : nodes(node_count),
+      variables(kNodeVariables * node_count),
+      constraints(kNodeStates * (node_count - 1) + kPathConstraints * node_count),
+      hessian_nonzeros(sparsity.hessian_nonzeros * node_count) {
+  int per_interval = 0;
+  for (const int row : sparsity.defect_row_nonzeros) per_interval += 2 * row;
+  int per_node = 0;
+  for (const int row : sparsity.path_row_nonzeros) per_node += row;
+  jacobian_nonzeros = per_interval * (node_count - 1) + per_node * node_count;
+}
+
+PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
+    : sparsity_(stage),
+      dims_(node_count, sparsity_),
+      stage_values_(static_cast<std::size_t>(dims_.nodes * kStageOutputs)),
+      stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)) {
+  data_.kappa.resize(static_cast<std::size_t>(dims_.nodes));
+  data_.lower.resize(static_cast<std::size_t>(dims_.variables));
+  data_.upper.resize(static_cast<std::size_t>(dims_.variables));
+  point_.x.resize(static_cast<std::size_t>(dims_.variables));
+  point_.z_lower.resize(static_cast<std::size_t>(dims_.variables));
+  point_.z_upper.resize(static_cast<std::size_t>(dims_.variables));
+  point_.lambda.resize(static_cast<std::size_t>(dims_.constraints));
+}
+
+double PreviewNlp::trapezoid_weight(int node) const {
+  return (node == 0 || node == dims_.nodes - 1) ? 0.5 * data_.ds : data_.ds;
+}
+
+bool PreviewNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                              Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
+  n = dims_.variables;
+  m = dims_.constraints;
+  nnz_jac_g = dims_.jacobian_nonzeros;
+  nnz_h_lag = dims_.hessian_nonzeros;
+  index_style = C_STYLE;
+  return true;
+}
+
+bool PreviewNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                 Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  std::copy_n(data_.lower.data(), n, x_l);
+  std::copy_n(data_.upper.data(), n, x_u);
+  const int defects = kNodeStates * (dims_.nodes - 1);
+  std::fill_n(g_l, defects, 0.0);
+  std::fill_n(g_u, defects, 0.0);
+  std::fill_n(g_l + defects, m - defects, -kInfinity);
+  std::fill_n(g_u + defects, m - defects, 1.0);
+  return true;
+}
+
+bool PreviewNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                                    Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
+                                    bool init_lambda, Ipopt::Number* lambda) {
+  if (init_x) std::copy_n(point_.x.data(), n, x);
+  if (init_z) {
+    if (!point_.has_multipliers) return false;
+    std::copy_n(point_.z_lower.data(), n, z_L);
+    std::copy_n(point_.z_upper.data(), n, z_U);
+  }
+  if (init_lambda) {
+    if (!point_.has_multipliers) return false;
+    std::copy_n(point_.lambda.data(), m, lambda);
+  }
+  return true;
+}
+
+void PreviewNlp::evaluate_stages(const double* x) {
+  Ad1 z[kNodeVariables];
+  Ad1 out[kStageOutputs];
+  for (int k = 0; k < dims_.nodes; ++k) {
+    const double* zk = x + k * kNodeVariables;
+    for (int j = 0; j < kNodeVariables; ++j) z[j] = Ad1(zk[j], kNodeVariables, j);
+    stage_outputs(*data_.stage, z, data_.kappa[static_cast<std::size_t>(k)], out);
+    double* values = stage_values_.data() + k * kStageOutputs;
+    double* jacobian = stage_jacobians_.data() + k * kStageOutputs * kNodeVariables;
+    for (int o = 0; o < kStageOutputs; ++o) {
+      values[o] = out[o].value();
+      for (int j = 0; j < kNodeVariables; ++j) {
+        jacobian[o * kNodeVariables + j] = out[o].derivatives()(j);
+      }
+    }
+  }
+}
+
+bool PreviewNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                        Ipopt::Number& obj_value) {
+  if (new_x) evaluate_stages(x);
+  obj_value = 0.0;
+  for (int k = 0; k < dims_.nodes; ++k) {
+    obj_value += trapezoid_weight(k) * stage_values_[static_cast<std::size_t>(k * kStageOutputs + kOutCost)];
+  }
+  return true;
+}
+
+bool PreviewNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                             Ipopt::Number* grad_f) {
+  if (new_x) evaluate_stages(x);
+  for (int k = 0; k < dims_.nodes; ++k) {
+    const double weight = trapezoid_weight(k);
+    const double* row =
+        stage_jacobians_.data() + (k * kStageOutputs + kOutCost) * kNodeVariables;
+    for (int j = 0; j < kNodeVariables; ++j) grad_f[k * kNodeVariables + j] = weight * row[j];
+  }
+  return true;
+}
+
+bool PreviewNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                        Ipopt::Number* g) {
+  if (new_x) evaluate_stages(x);
+  const double half = 0.5 * data_.ds;
+  for (int k = 0; k + 1 < dims_.nodes; ++k) {
+    const double* f0 = stage_values_.data() + k * kStageOutputs + kOutDynamics;
+    const double* f1 = f0 + kStageOutputs;
+    const double* x0 = x + k * kNodeVariables;
+    const double* x1 = x0 + kNodeVariables;
+    for (int i = 0; i < kNodeStates; ++i) {
+      g[k * kNodeStates + i] = x1[i] - x0[i] - half * (f0[i] + f1[i]);
+    }
+  }
+  double* path = g + kNodeStates * (dims_.nodes - 1);
+  for (int k = 0; k < dims_.nodes; ++k) {
+    const double* values = stage_values_.data() + k * kStageOutputs + kOutEnvelope;
+    std::copy_n(values, kPathConstraints, path + k * kPathConstraints);
+  }
+  return true;
+}
+
+bool PreviewNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                            Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                            Ipopt::Number* values) {
+  const int defects = kNodeStates * (dims_.nodes - 1);
+  if (values == nullptr) {
+    int e = 0;
+    for (int k = 0; k + 1 < dims_.nodes; ++k) {
+      for (int i = 0; i < kNodeStates; ++i) {
+        for (int node = k; node <= k + 1; ++node) {
+          for (int j = 0; j < kNodeVariables; ++j) {
+            if (!in_defect_row(sparsity_, i, j)) continue;
+            iRow[e] = k * kNodeStates + i;
+            jCol[e++] = node * kNodeVariables + j;
+          }
+        }
+      }
+    }
+    for (int k = 0; k < dims_.nodes; ++k) {
+      for (int c = 0; c < kPathConstraints; ++c) {
+        for (int j = 0; j < kNodeVariables; ++j) {
+          if (!sparsity_.jacobian[kOutEnvelope + c][j]) continue;
+          iRow[e] = defects + k * kPathConstraints + c;
+          jCol[e++] = k * kNodeVariables + j;
+        }
+      }
+    }
+    return true;
+  }
+  if (new_x) evaluate_stages(x);
+  const double half = 0.5 * data_.ds;
+  int e = 0;
+  for (int k = 0; k + 1 < dims_.nodes; ++k) {
+    const double* j0 = stage_jacobians_.data() + k * kStageOutputs * kNodeVariables;
+    const double* j1 = j0 + kStageOutputs * kNodeVariables;
+    for (int i = 0; i < kNodeStates; ++i) {
+      for (int j = 0; j < kNodeVariables; ++j) {
+        if (in_defect_row(sparsity_, i, j)) {
+          values[e++] = (i == j ? -1.0 : 0.0) - half * j0[i * kNodeVariables + j];
+        }
+      }
+      for (int j = 0; j < kNodeVariables; ++j) {
+        if (in_defect_row(sparsity_, i, j)) {
+          values[e++] = (i == j ? 1.0 : 0.0) - half * j1[i * kNodeVariables + j];
+        }
+      }
+    }
+  }
+  for (int k = 0; k < dims_.nodes; ++k) {
+    for (int c = 0; c < kPathConstraints; ++c) {
+      const double* row =
+          stage_jacobians_.data() + (k * kStageOutputs + kOutEnvelope + c) * kNodeVariables;
+      for (int j = 0; j < kNodeVariables; ++j) {
+        if (sparsity_.jacobian[kOutEnvelope + c][j]) values[e++] = row[j];
+      }
+    }
+  }
+  return true;
+}
+
+bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                        Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+                        Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  if (values == nullptr) {
+    int e = 0;
+    for (int k = 0; k < dims_.nodes; ++k) {
+      for (int i = 0; i < kNodeVariables; ++i) {
+        for (int j = 0; j <= i; ++j) {
+          if (!sparsity_.hessian[i][j]) continue;
+          iRow[e] = k * kNodeVariables + i;
+          jCol[e++] = k * kNodeVariables + j;
+        }
+      }
+    }
+    return true;
+  }
+  const double half = 0.5 * data_.ds;
+  const int defects = kNodeStates * (dims_.nodes - 1);
+  double weights[kStageOutputs];
+  Ad2 z[kNodeVariables];
+  Ad2 out[kStageOutputs];
+  int e = 0;
+  for (int k = 0; k < dims_.nodes; ++k) {
+    // The node's share of the Lagrangian: its cost, the two defects it enters, its path rows.
+    std::fill_n(weights, kStageOutputs, 0.0);
+    for (int i = 0; i < kNodeStates; ++i) {
+      double multiplier = 0.0;
+      if (k > 0) multiplier += lambda[(k - 1) * kNodeStates + i];
+      if (k + 1 < dims_.nodes) multiplier += lambda[k * kNodeStates + i];
+      weights[kOutDynamics + i] = -half * multiplier;
+    }
+    weights[kOutCost] = obj_factor * trapezoid_weight(k);
+    for (int c = 0; c < kPathConstraints; ++c) {
+      weights[kOutEnvelope + c] = lambda[defects + k * kPathConstraints + c];
+    }
+
+    const double* zk = x + k * kNodeVariables;
+    for (int j = 0; j < kNodeVariables; ++j) {
+      z[j].value() = Ad1(zk[j], kNodeVariables, j);
+      z[j].derivatives().setConstant(Ad1(0.0));
+      z[j].derivatives()(j) = Ad1(1.0);
+    }
+    stage_outputs(*data_.stage, z, data_.kappa[static_cast<std::size_t>(k)], out);
+    Ad2 lagrangian(0.0);
+    lagrangian.derivatives().setConstant(Ad1(0.0));
+    for (int o = 0; o < kStageOutputs; ++o) {
+      if (weights[o] != 0.0) lagrangian += weights[o] * out[o];
+    }
+    for (int i = 0; i < kNodeVariables; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        if (sparsity_.hessian[i][j]) values[e++] = lagrangian.derivatives()(i).derivatives()(j);
+      }
+    }
+  }
+  return true;
+}
+
+bool PreviewNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                       const Ipopt::IpoptData*,
+                                       Ipopt::IpoptCalculatedQuantities*) {
+  return std::chrono::steady_clock::now() < deadline_;
+}
+
+void PreviewNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n,
+                                   const Ipopt::Number* x, const Ipopt::Number* z_L,
+                                   const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number*,
+                                   const Ipopt::Number* lambda, Ipopt::Number obj_value,
+                                   const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  solution_valid_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+  const bool capped = status == Ipopt::MAXITER_EXCEEDED || status == Ipopt::USER_REQUESTED_STOP ||
+                      status == Ipopt::CPUTIME_EXCEEDED;
+  const bool finite = std::all_of(x, x + n, [](double v) { return std::isfinite(v); }) &&
+                      std::all_of(lambda, lambda + m, [](double v) { return std::isfinite(v); });
+  iterate_usable_ = capped && finite;
+  if (!solution_valid_ && !iterate_usable_) return;
+  std::copy_n(x, n, point_.x.data());
+  std::copy_n(z_L, n, point_.z_lower.data());
+  std::copy_n(z_U, n, point_.z_upper.data());
+  std::copy_n(lambda, m, point_.lambda.data());
+  point_.objective = obj_value;
+  point_.has_multipliers = true;
+}
+
+}  // namespace aras::cw::detail

@@ -1,0 +1,356 @@
+#include "aras/cw/preview_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include "preview_nlp.hpp"
+
+namespace aras::cw {
+
+using detail::kPathConstraints;
+using detail::NlpPoint;
+
+namespace {
+
+// Linear interpolation of samples spaced `spacing` apart at distance `d`, clamped at both ends.
+double sample_at(const std::vector<double>& samples, double spacing, double d) {
+  if (samples.empty()) return 0.0;
+  const double position = std::clamp(d / spacing, 0.0, static_cast<double>(samples.size() - 1));
+  const auto index = static_cast<std::size_t>(position);
+  if (index + 1 >= samples.size()) return samples.back();
+  const double fraction = position - static_cast<double>(index);
+  return samples[index] + fraction * (samples[index + 1] - samples[index]);
+}
+
+}  // namespace
+
+struct PreviewPlanner::Impl {
+  PlannerOptions options;
+  detail::StageParameters stage;
+  Ipopt::SmartPtr<detail::PreviewNlp> nlp;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+
+  // A primal-dual point on its grid.
+  struct GridPoint {
+    NlpPoint point;
+    double s0 = 0.0;  // [m]
+    double ds = 0.0;  // [m]
+    bool valid = false;
+  };
+  GridPoint last;  // the last converged plan: published, shifted, when a solve fails
+  GridPoint warm;  // where the next solve starts: the last plan, or a capped solve's iterate
+  bool structure_known = false;  // Ipopt has seen the problem once: ReOptimize from now on
+
+  PreviewManoeuvre result;
+
+  Impl(const PlannerOptions& o, const VehicleParameters& vehicle, const RiderProfile& rider,
+       const FrictionLimits& friction)
+      : options(o) {
+    stage.vehicle = vehicle;
+    stage.rider = rider;
+    stage.friction = friction;
+    // Steady turn: cost per metre (1 + 2 w c^4) / u with c ~ u^2 is least where 2 w c^4 = 1/7.
+    const double use = options.envelope_use;
+    stage.weights.envelope = 1.0 / (14.0 * use * use * use * use);
+    stage.weights.jerk = options.jerk_weight;
+    stage.weights.excess = options.excess_weight;
+
+    nlp = new detail::PreviewNlp(options.nodes, stage);
+    nlp->data().stage = &stage;
+    last.point = warm.point = nlp->point();
+    result.resize(static_cast<std::size_t>(nlp->dims().nodes));
+
+    app = IpoptApplicationFactory();
+    app->RethrowNonIpoptException(true);
+    auto& ipopt = *app->Options();
+    ipopt.SetIntegerValue("print_level", 0);
+    ipopt.SetStringValue("sb", "yes");
+    ipopt.SetStringValue("linear_solver", "mumps");
+    ipopt.SetStringValue("hessian_approximation", "exact");
+    ipopt.SetNumericValue("tol", options.tolerance);
+    ipopt.SetNumericValue("acceptable_tol", 10.0 * options.tolerance);
+    ipopt.SetIntegerValue("acceptable_iter", 5);
+    ipopt.SetIntegerValue("max_iter", options.max_iterations);
+    app->Initialize("");  // no ipopt.opt from the working directory: behaviour is config/ only
+  }
+
+  void set_problem(const VehicleState& state, const RoadAhead& road, double ds) {
+    auto& data = nlp->data();
+    data.ds = ds;
+    const int nodes = nlp->dims().nodes;
+    const auto& rider = stage.rider;
+    const double jx = options.jerk_bound_factor * rider.jx_comfort;
+    const double jpsi = options.jerk_bound_factor * rider.jpsi_comfort;
+    const double recovery = std::max(options.recovery_time * state.speed, 2.0 * ds);
+
+    for (int k = 0; k < nodes; ++k) {
+      const double d = k * ds;
+      const auto node = static_cast<std::size_t>(k);
+      data.kappa[node] = sample_at(road.kappa, road.spacing, d);
+      double* lo = data.lower.data() + k * kNodeVariables;
+      double* hi = data.upper.data() + k * kNodeVariables;
+      const double blend = std::min(1.0, d / recovery);  // 0 at the start, 1 after recovery
+
+      lo[kRollRate] = -3.0, hi[kRollRate] = 3.0;
+      lo[kRoll] = -options.max_roll, hi[kRoll] = options.max_roll;
+      lo[kYawRate] = -1.5, hi[kYawRate] = 1.5;
+      lo[kYawAccel] = -10.0, hi[kYawAccel] = 10.0;
+      lo[kSpeed] = options.min_speed, hi[kSpeed] = options.max_speed;
+      lo[kAccel] = -stage.friction.ax_max, hi[kAccel] = stage.friction.ax_max;
+      lo[kHeading] = -options.max_heading, hi[kHeading] = options.max_heading;
+      lo[kJerk] = -jx, hi[kJerk] = jx;
+      lo[kYawJerk] = -jpsi, hi[kYawJerk] = jpsi;
+      lo[kEnvelopeExcess] = 0.0, hi[kEnvelopeExcess] = 10.0;
+
+      double left = sample_at(road.b_left, road.spacing, d) - options.lane_margin;
+      double right = sample_at(road.b_right, road.spacing, d) + options.lane_margin;
+      if (right > left) left = right = 0.5 * (left + right);
+      // A rider outside the lane margin is led back in over the recovery distance.
+      lo[kOffset] = std::min(right, state.offset + blend * (right - state.offset));
+      hi[kOffset] = std::max(left, state.offset + blend * (left - state.offset));
+    }
+
+    // Eq. 3: the initial state is the measured one (clamped into the outer bounds).
+    double* lo0 = data.lower.data();
+    double* hi0 = data.upper.data();
+    const double initial[kNodeStates] = {state.roll_rate, state.roll,  state.yaw_rate,
+                                         state.yaw_accel, state.speed, state.accel_x,
+                                         state.offset,    state.heading};
+    for (int i = 0; i < kNodeStates; ++i) {
+      lo0[i] = hi0[i] = std::clamp(initial[i], lo0[i], hi0[i]);
+    }
+    // Eq. 11: steady motion at the lane centre at the horizon's end.
+    double* loN = data.lower.data() + (nodes - 1) * kNodeVariables;
+    double* hiN = data.upper.data() + (nodes - 1) * kNodeVariables;
+    for (const int i : {kRollRate, kYawAccel, kAccel, kOffset, kHeading}) loN[i] = hiN[i] = 0.0;
+  }
+
+  // A guess that respects the envelope: the initial speed capped by the comfortable cornering
+  // speed and by comfortable braking towards it, steady cornering on each node's curvature.
+  void cold_start(const VehicleState& state, double ds) {
+    auto& x = nlp->point().x;
+    const int nodes = nlp->dims().nodes;
+    const auto& rider = stage.rider;
+    const double use = options.envelope_use;
+    std::vector<double>& kappa = nlp->data().kappa;
+    for (int k = 0; k < nodes; ++k) {
+      const double curvature = std::abs(kappa[static_cast<std::size_t>(k)]);
+      const double corner = curvature > 1e-6 ? std::sqrt(use * rider.ay_max / curvature) : 1e9;
+      x[static_cast<std::size_t>(k * kNodeVariables + kSpeed)] =
+          std::clamp(std::min(state.speed, corner), options.min_speed, options.max_speed);
+    }
+    for (int k = nodes - 2; k >= 0; --k) {
+      double& u = x[static_cast<std::size_t>(k * kNodeVariables + kSpeed)];
+      const double next = x[static_cast<std::size_t>((k + 1) * kNodeVariables + kSpeed)];
+      u = std::min(u, std::sqrt(next * next + 2.0 * 0.7 * rider.ax_brake_max * ds));
+    }
+    for (int k = 0; k < nodes; ++k) {
+      double* z = x.data() + k * kNodeVariables;
+      const double u = z[kSpeed];
+      const double next = k + 1 < nodes ? z[kNodeVariables + kSpeed] : u;
+      const double yaw_rate = u * kappa[static_cast<std::size_t>(k)];
+      z[kRollRate] = 0.0;
+      z[kRoll] = steady_turn_roll(stage.vehicle, u, yaw_rate);
+      z[kYawRate] = yaw_rate;
+      z[kYawAccel] = 0.0;
+      z[kAccel] = k + 1 < nodes ? (next * next - u * u) / (2.0 * ds) : 0.0;
+      z[kOffset] = 0.0;
+      z[kHeading] = 0.0;
+      z[kJerk] = 0.0;
+      z[kYawJerk] = 0.0;
+      z[kEnvelopeExcess] = 0.0;
+    }
+    nlp->point().has_multipliers = false;
+  }
+
+  // `from` moved onto the grid starting at s0 with spacing ds: primal and multipliers, node by
+  // node; beyond its end, its last node (steady motion) is repeated.
+  void shift(const GridPoint& source, double s0, double ds, NlpPoint& out) const {
+    const int nodes = nlp->dims().nodes;
+    const int last_node = nodes - 1;
+    auto interpolate = [&](const std::vector<double>& from, std::vector<double>& to, int width,
+                           int count, int offset) {
+      for (int k = 0; k < count; ++k) {
+        const double position =
+            std::clamp((s0 + k * ds - source.s0) / source.ds, 0.0, static_cast<double>(count - 1));
+        const int i0 = std::min(static_cast<int>(position), count - 1);
+        const int i1 = std::min(i0 + 1, count - 1);
+        const double f = position - i0;
+        for (int j = 0; j < width; ++j) {
+          const auto a = static_cast<std::size_t>(offset + i0 * width + j);
+          const auto b = static_cast<std::size_t>(offset + i1 * width + j);
+          to[static_cast<std::size_t>(offset + k * width + j)] =
+              from[a] + f * (from[b] - from[a]);
+        }
+      }
+    };
+    interpolate(source.point.x, out.x, kNodeVariables, nodes, 0);
+    interpolate(source.point.z_lower, out.z_lower, kNodeVariables, nodes, 0);
+    interpolate(source.point.z_upper, out.z_upper, kNodeVariables, nodes, 0);
+    interpolate(source.point.lambda, out.lambda, kNodeStates, last_node, 0);
+    interpolate(source.point.lambda, out.lambda, kPathConstraints, nodes, kNodeStates * last_node);
+    out.has_multipliers = true;
+  }
+
+  void write_result(const NlpPoint& point, double s0, double ds) {
+    const int nodes = nlp->dims().nodes;
+    const auto& data = nlp->data();
+    double t = 0.0;
+    double previous_rate = 0.0;
+    for (int k = 0; k < nodes; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const double* z = point.x.data() + k * kNodeVariables;
+      const double rate = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], data.kappa[i]);
+      if (k > 0) t += 0.5 * ds * (previous_rate + rate);
+      previous_rate = rate;
+      result.s[i] = s0 + k * ds;
+      result.t[i] = t;
+      result.u[i] = z[kSpeed];
+      result.a_x[i] = z[kAccel];
+      result.j_x[i] = z[kJerk];
+      result.omega_psi[i] = z[kYawRate];
+      result.a_psi[i] = z[kYawAccel];
+      result.j_psi[i] = z[kYawJerk];
+      result.phi[i] = z[kRoll];
+      result.omega_phi[i] = z[kRollRate];
+      result.n[i] = z[kOffset];
+      result.alpha[i] = z[kHeading];
+      result.kappa[i] = data.kappa[i];
+      result.envelope_excess[i] = z[kEnvelopeExcess];
+      result.b_left[i] = data.upper[static_cast<std::size_t>(k * kNodeVariables + kOffset)] +
+                         options.lane_margin;
+      result.b_right[i] = data.lower[static_cast<std::size_t>(k * kNodeVariables + kOffset)] -
+                          options.lane_margin;
+    }
+    result.cost = point.objective;
+  }
+
+  const PreviewManoeuvre& plan(const VehicleState& state, const RoadAhead& road) {
+    const auto started = std::chrono::steady_clock::now();
+    const double horizon =
+        std::min(std::max(options.min_horizon, options.horizon_time * state.speed),
+                 road.length());
+    result.iterations = 0;
+    if (road.kappa.size() < 2 || horizon < 0.5 * options.min_horizon ||
+        road.b_left.size() != road.kappa.size() || road.b_right.size() != road.kappa.size()) {
+      return fail(started);
+    }
+    const double ds = horizon / (nlp->dims().nodes - 1);
+    set_problem(state, road, ds);
+
+    auto& ipopt = *app->Options();
+    if (warm.valid) {
+      shift(warm, road.s, ds, nlp->point());
+      const double* lo = nlp->data().lower.data();
+      std::copy_n(lo, kNodeStates, nlp->point().x.data());  // the measured initial state
+      ipopt.SetStringValue("warm_start_init_point", "yes");
+      ipopt.SetNumericValue("warm_start_bound_push", 1e-6);
+      ipopt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+      // A warm start is close to the solution: a small fixed barrier parameter, no adaptive
+      // mu search (whose extra solves would double the cost of an iteration).
+      ipopt.SetStringValue("mu_strategy", "monotone");
+      ipopt.SetNumericValue("mu_init", 1e-5);
+    } else {
+      ipopt.SetStringValue("mu_strategy", "adaptive");
+      cold_start(state, ds);
+      ipopt.SetStringValue("warm_start_init_point", "no");
+      ipopt.SetNumericValue("mu_init", 0.1);
+    }
+
+    nlp->reset_solution();
+    const double cap = warm.valid ? options.max_solve_time : options.max_cold_solve_time;
+    nlp->set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(cap)));
+    const Ipopt::ApplicationReturnStatus status =
+        structure_known ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
+                        : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+    structure_known = true;
+    if (auto stats = app->Statistics(); IsValid(stats)) result.iterations = stats->IterationCount();
+
+    const bool converged =
+        nlp->solution_valid() &&
+        (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level);
+    if (converged || nlp->iterate_usable()) {
+      warm = GridPoint{nlp->point(), road.s, ds, true};
+    }
+    if (converged) {
+      last = warm;
+      write_result(last.point, road.s, ds);
+      result.status = PlanStatus::kOk;
+    } else if (last.valid) {
+      NlpPoint& shifted = nlp->point();
+      shift(last, road.s, ds, shifted);
+      write_result(shifted, road.s, ds);
+      result.status = PlanStatus::kDegraded;
+    } else {
+      return fail(started);
+    }
+    result.solve_time = seconds_since(started);
+    return result;
+  }
+
+  const PreviewManoeuvre& fail(std::chrono::steady_clock::time_point started) {
+    result.status = PlanStatus::kFailed;
+    result.solve_time = seconds_since(started);
+    return result;
+  }
+
+  static double seconds_since(std::chrono::steady_clock::time_point started) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+};
+
+void PreviewManoeuvre::resize(std::size_t nodes) {
+  for (auto* series : {&s, &t, &u, &a_x, &j_x, &omega_psi, &a_psi, &j_psi, &phi, &omega_phi, &n,
+                       &alpha, &kappa, &b_left, &b_right, &envelope_excess}) {
+    series->assign(nodes, 0.0);
+  }
+}
+
+double steady_turn_roll(const VehicleParameters& p, double speed, double yaw_rate) {
+  double roll = std::atan(-speed * yaw_rate / p.g);
+  for (int i = 0; i < 20; ++i) {
+    const double f = roll_acceleration(p, 0.0, roll, yaw_rate, speed);
+    const double h = 1e-7;
+    const double slope = (roll_acceleration(p, 0.0, roll + h, yaw_rate, speed) - f) / h;
+    if (std::abs(slope) < 1e-12) break;
+    const double step = f / slope;
+    roll -= step;
+    if (std::abs(step) < 1e-12) break;
+  }
+  return roll;
+}
+
+double envelope_use(const RiderProfile& rider, double a_x, double a_y) {
+  double sides[kEnvelopeSides];
+  envelope_sides(rider, a_x, a_y, sides);
+  return std::max(0.0, *std::max_element(sides, sides + kEnvelopeSides));
+}
+
+PreviewPlanner::PreviewPlanner(const PlannerOptions& options, const VehicleParameters& vehicle,
+                               const RiderProfile& rider, const FrictionLimits& friction)
+    : impl_(std::make_unique<Impl>(options, vehicle, rider, friction)) {}
+
+PreviewPlanner::~PreviewPlanner() = default;
+
+const PreviewManoeuvre& PreviewPlanner::plan(const VehicleState& state, const RoadAhead& road) {
+  return impl_->plan(state, road);
+}
+
+void PreviewPlanner::reset() {
+  impl_->last.valid = false;
+  impl_->warm.valid = false;
+}
+
+void PreviewPlanner::set_max_solve_time(double seconds) {
+  impl_->options.max_solve_time = seconds;
+}
+
+const PlannerOptions& PreviewPlanner::options() const { return impl_->options; }
+const RiderProfile& PreviewPlanner::rider() const { return impl_->stage.rider; }
+
+}  // namespace aras::cw

@@ -1,0 +1,79 @@
+// One collocation node of the preview-manoeuvre OCP as a single templated function of the node's
+// 10 variables: space-domain dynamics, running cost and path constraints. The NLP evaluates it
+// with doubles, with first-order and with nested (second-order) Eigen AutoDiff: exact sparse
+// Jacobian and Hessian without finite differences.
+#pragma once
+
+#include <cmath>
+
+#include "aras/cw/capability_envelope.hpp"
+#include "aras/cw/vehicle_model.hpp"
+
+namespace aras::cw::detail {
+
+// Layout of the stage outputs.
+inline constexpr int kOutDynamics = 0;                        // 8 values: dx/ds
+inline constexpr int kOutCost = kNodeStates;                  // running cost per metre [s/m]
+inline constexpr int kOutEnvelope = kOutCost + 1;             // 4 diamond sides, <= 1
+inline constexpr int kOutFriction = kOutEnvelope + kEnvelopeSides;  // ellipse, <= 1
+inline constexpr int kStageOutputs = kOutFriction + 1;
+inline constexpr int kPathConstraints = kEnvelopeSides + 1;
+
+// Weights of the cost J = integral over time of (1 + W_a + W_j(j_x) + W_j(j_psi)) dt, with the
+// time term standing for the paper's -u (over a horizon of fixed length, maximising speed is
+// minimising time), so every weight is relative to one second of travel.
+struct StageWeights {
+  double envelope = 0.0;  // W_a = envelope * sum over sides of max(side, 0)^4 [-]
+  double jerk = 0.0;      // W_j(j) = jerk * ((j/j_c)^2 + (j/j_c)^6) / 2 [-]
+  double excess = 0.0;    // per second and envelope unit beyond the envelope (exact penalty) [-]
+};
+
+struct StageParameters {
+  VehicleParameters vehicle;
+  RiderProfile rider;
+  FrictionLimits friction;
+  StageWeights weights;
+};
+
+template <class T>
+T positive_quartic(const T& side) {
+  if (side > 0.0) {
+    const T squared = side * side;
+    return squared * squared;
+  }
+  return T(0.0);
+}
+
+template <class T>
+T jerk_penalty(const T& jerk, double comfort) {
+  const T ratio = jerk / comfort;
+  const T squared = ratio * ratio;
+  return 0.5 * (squared + squared * squared * squared);
+}
+
+template <class T>
+void stage_outputs(const StageParameters& p, const T* z, double kappa, T* out) {
+  space_dynamics(p.vehicle, z, kappa, out + kOutDynamics);
+
+  const T a_y = z[kSpeed] * z[kYawRate];
+  T sides[kEnvelopeSides];
+  envelope_sides(p.rider, z[kAccel], a_y, sides);
+  T envelope_cost(0.0);
+  for (int i = 0; i < kEnvelopeSides; ++i) {
+    envelope_cost += positive_quartic(sides[i]);
+    out[kOutEnvelope + i] = sides[i] - z[kEnvelopeExcess];
+  }
+  // The adherence limit shares the slack: a plan that must exceed it is a plan the rider cannot
+  // ride, and says so through the excess instead of through an infeasible solve.
+  const T ax_ratio = z[kAccel] / p.friction.ax_max;
+  const T ay_ratio = a_y / p.friction.ay_max;
+  out[kOutFriction] = ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kEnvelopeExcess];
+
+  const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
+  out[kOutCost] = dt_ds * (1.0 + p.weights.envelope * envelope_cost +
+                           p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
+                                             jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
+                           p.weights.excess * z[kEnvelopeExcess]);
+}
+
+}  // namespace aras::cw::detail

@@ -1,0 +1,60 @@
+# Curve Warning planner and node (components/cw). Units in brackets; ranges are enforced when
+# loading, and an unknown key is an error.
+
+node:
+  startup_timeout: 2.0      # inputs not received this long after start make the node DEGRADED [s]
+
+# Rider class: novice, normal or expert (profiles/NAME.yaml), or a path to a profile file.
+rider_profile: normal
+
+planner:
+  rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]
+  nodes: 101                # collocation nodes [-] >= 101
+  min_horizon: 150.0        # shortest preview horizon [m]
+  horizon_time: 6.0         # the horizon also covers this long at the current speed [s]
+  # Envelope use at which, in a steady turn, comfort balances travel time: the apex of a curve
+  # of radius R comes out near sqrt(envelope_use * ay_max * R).
+  envelope_use: 0.95        # [-]
+  jerk_weight: 0.05         # one second at the comfortable jerk costs this many seconds [-]
+  excess_weight: 100.0      # one second one envelope unit outside the envelope costs this [-]
+  jerk_bound_factor: 3.0    # hard jerk bounds, multiples of the rider's comfortable jerk [-]
+  lane_margin: 0.75         # kept clear of each usable lane border: rider, lean, margin [m]
+  min_speed: 1.0            # [m/s]
+  max_speed: 80.0           # [m/s]
+  max_roll: 1.0             # [rad]
+  max_heading: 0.6          # heading relative to the lane [rad]
+  recovery_time: 1.0        # an offset outside the lane margin is corrected over this [s]
+  max_solve_time: 0.08      # wall-time cap of a warm-started solve [s]
+  max_cold_solve_time: 1.0  # wall-time cap of a cold solve (first plan, after a reset) [s]
+  max_iterations: 100       # [-]
+  tolerance: 1.0e-3         # Ipopt convergence tolerance [-]
+
+# Sport-tourer with rider (paper Fig. 2).
+vehicle:
+  m: 270.0                  # vehicle and rider mass [kg]
+  h: 0.64                   # centre of mass height [m]
+  rho_x: 0.36               # roll radius of gyration [m]
+  R: 0.30                   # wheel rolling radius [m]
+  r: 0.07                   # tyre cross-section radius [m]
+  I_W: 1.4                  # spin inertia of the wheels [kg m^2]
+  g: 9.81                   # [m/s^2]
+
+# Tyre adherence ellipse (paper Eq. 9), dry asphalt.
+friction:
+  ax_max: 8.0               # [m/s^2]
+  ay_max: 8.0               # [m/s^2]
+
+# Warning levels from the preview's initial longitudinal jerk (paper 2.2); calibration in
+# README.md, "Curve Warning".
+warning:
+  jerk_window: 0.3          # initial jerk = mean over the plan's first [s]
+  cautionary_jerk: -3.0     # [m/s^3]
+  imminent_jerk: -5.0       # [m/s^3]
+  hysteresis: 1.0           # a level clears this far above its threshold [m/s^3]
+  hold_time: 0.5            # a raised level lasts at least [s]
+  imminent_excess: 0.05     # a plan that must leave the envelope by more is IMMINENT [-]
+  excess_horizon: 3.0       # looked for within this much of the plan [s]
+  recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
+  full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
+  curve_curvature: 0.002    # a curve starts where |kappa| reaches this (radius 500 m) [1/m]
+  unavailable_after: 1.0    # failed plans for this long make the warning UNAVAILABLE [s]

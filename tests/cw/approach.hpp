@@ -1,0 +1,76 @@
+// Riding a synthetic road in steps of the planning period: the rider either holds an
+// acceleration or does what the current preview manoeuvre says. Used by the warning tests and
+// the benchmark to replay an approach exactly as the node plans it (warm-started, in order).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "aras/cw/curve_warning.hpp"
+#include "aras/cw/preview_planner.hpp"
+#include "synthetic_road.hpp"
+
+namespace aras::cw::testing {
+
+struct ApproachStep {
+  double time = 0.0;            // since the approach started [s]
+  double s = 0.0;               // [m]
+  VehicleState state;
+  PreviewManoeuvre plan;
+  WarningDecision warning;
+};
+
+enum class Rider {
+  kHoldsAcceleration,  // keeps the initial acceleration (0: constant speed)
+  kFollowsPreview,     // moves along the current plan
+};
+
+// Plans every `period` from s_start until s_end; `switch_to_preview` (if set) decides, from the
+// step just planned, when a kHoldsAcceleration rider starts following the preview instead.
+inline std::vector<ApproachStep> ride(
+    PreviewPlanner& planner, CurveWarning& warning, const SyntheticRoad& road, double s_start,
+    double s_end, double speed, double accel, Rider rider, double period = 0.1,
+    const std::function<bool(const ApproachStep&)>& switch_to_preview = nullptr) {
+  std::vector<ApproachStep> steps;
+  const VehicleParameters vehicle;
+  double s = s_start;
+  double time = 0.0;
+  VehicleState state;
+  state.speed = speed;
+  state.accel_x = accel;
+  while (s < s_end) {
+    const double kappa = road.curvature(s);
+    state.yaw_rate = state.speed * kappa;
+    state.roll = steady_turn_roll(vehicle, state.speed, state.yaw_rate);
+    const RoadAhead ahead = road.ahead(s);
+    ApproachStep step;
+    step.time = time;
+    step.s = s;
+    step.state = state;
+    step.plan = planner.plan(state, ahead);
+    step.warning = warning.update(time, step.plan, state.speed, ahead);
+    steps.push_back(step);
+    if (switch_to_preview && rider == Rider::kHoldsAcceleration && switch_to_preview(step)) {
+      rider = Rider::kFollowsPreview;
+    }
+
+    if (rider == Rider::kFollowsPreview && step.plan.status != PlanStatus::kFailed) {
+      // Where the plan is `period` from now.
+      const auto& p = step.plan;
+      std::size_t i = 1;
+      while (i + 1 < p.size() && p.t[i] < period) ++i;
+      const double f = (period - p.t[i - 1]) / (p.t[i] - p.t[i - 1]);
+      auto at = [&](const std::vector<double>& v) { return v[i - 1] + f * (v[i] - v[i - 1]); };
+      s = at(p.s);
+      state.speed = at(p.u);
+      state.accel_x = at(p.a_x);
+    } else {
+      s += state.speed * period + 0.5 * state.accel_x * period * period;
+      state.speed = std::max(0.5, state.speed + state.accel_x * period);
+    }
+    time += period;
+  }
+  return steps;
+}
+
+}  // namespace aras::cw::testing

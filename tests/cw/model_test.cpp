@@ -1,0 +1,188 @@
+// The vehicle model and the NLP's derivatives: exact Jacobian and Hessian against central finite
+// differences at random points, and the ISO 8855 sign convention on a steady turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "aras/cw/vehicle_model.hpp"
+#include "preview_nlp.hpp"
+
+namespace aras::cw {
+namespace {
+
+using detail::NlpDimensions;
+using detail::PreviewNlp;
+using detail::StageParameters;
+
+StageParameters stage_parameters() {
+  StageParameters p;
+  p.weights.envelope = 0.1;
+  p.weights.jerk = 0.05;
+  p.weights.excess = 100.0;
+  return p;
+}
+
+// A random, physically plausible point of a small NLP.
+std::vector<double> random_point(std::mt19937& rng, int nodes) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> x(static_cast<std::size_t>(nodes * kNodeVariables));
+  for (int k = 0; k < nodes; ++k) {
+    double* z = x.data() + k * kNodeVariables;
+    z[kRollRate] = 0.3 * unit(rng);
+    z[kRoll] = 0.5 * unit(rng);
+    z[kYawRate] = 0.3 * unit(rng);
+    z[kYawAccel] = 0.2 * unit(rng);
+    z[kSpeed] = 20.0 + 5.0 * unit(rng);
+    z[kAccel] = 2.0 * unit(rng);
+    z[kOffset] = 1.0 * unit(rng);
+    z[kHeading] = 0.2 * unit(rng);
+    z[kJerk] = 3.0 * unit(rng);
+    z[kYawJerk] = 0.5 * unit(rng);
+    z[kEnvelopeExcess] = 0.5 + 0.4 * unit(rng);
+  }
+  return x;
+}
+
+class NlpDerivatives : public ::testing::Test {
+ protected:
+  static constexpr int kNodes = 6;
+  void SetUp() override {
+    nlp_ = new PreviewNlp(kNodes, stage_);
+    nlp_->data().stage = &stage_;
+    nlp_->data().ds = 1.7;
+    for (int k = 0; k < kNodes; ++k) nlp_->data().kappa[static_cast<std::size_t>(k)] = 0.01 * k;
+  }
+  StageParameters stage_ = stage_parameters();
+  Ipopt::SmartPtr<PreviewNlp> nlp_;
+};
+
+TEST_F(NlpDerivatives, JacobianMatchesFiniteDifferences) {
+  const NlpDimensions& dims = nlp_->dims();
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> x = random_point(rng, kNodes);
+    std::vector<Ipopt::Index> rows(static_cast<std::size_t>(dims.jacobian_nonzeros));
+    std::vector<Ipopt::Index> cols(rows.size());
+    std::vector<double> values(rows.size());
+    nlp_->eval_jac_g(dims.variables, x.data(), true, dims.constraints, dims.jacobian_nonzeros,
+                     rows.data(), cols.data(), nullptr);
+    nlp_->eval_jac_g(dims.variables, x.data(), true, dims.constraints, dims.jacobian_nonzeros,
+                     nullptr, nullptr, values.data());
+    // Dense finite-difference Jacobian, then every entry: listed ones match, others are zero.
+    std::vector<double> dense(static_cast<std::size_t>(dims.constraints * dims.variables), 0.0);
+    for (std::size_t e = 0; e < values.size(); ++e) {
+      dense[static_cast<std::size_t>(rows[e] * dims.variables + cols[e])] += values[e];
+    }
+    std::vector<double> gp(static_cast<std::size_t>(dims.constraints));
+    std::vector<double> gm(gp.size());
+    for (int j = 0; j < dims.variables; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[static_cast<std::size_t>(j)]));
+      std::vector<double> xp = x, xm = x;
+      xp[static_cast<std::size_t>(j)] += h;
+      xm[static_cast<std::size_t>(j)] -= h;
+      nlp_->eval_g(dims.variables, xp.data(), true, dims.constraints, gp.data());
+      nlp_->eval_g(dims.variables, xm.data(), true, dims.constraints, gm.data());
+      for (int i = 0; i < dims.constraints; ++i) {
+        const double fd = (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
+        const double exact = dense[static_cast<std::size_t>(i * dims.variables + j)];
+        ASSERT_NEAR(exact, fd, 1e-5 * std::max(1.0, std::abs(fd))) << "row " << i << " col " << j;
+      }
+    }
+  }
+}
+
+TEST_F(NlpDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
+  const NlpDimensions& dims = nlp_->dims();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<double> x = random_point(rng, kNodes);
+    std::vector<double> lambda(static_cast<std::size_t>(dims.constraints));
+    for (auto& l : lambda) l = unit(rng);
+    const double sigma = 0.7;
+    std::vector<Ipopt::Index> rows(static_cast<std::size_t>(dims.hessian_nonzeros));
+    std::vector<Ipopt::Index> cols(rows.size());
+    std::vector<double> values(rows.size());
+    nlp_->eval_h(dims.variables, x.data(), true, sigma, dims.constraints, lambda.data(), true,
+                 dims.hessian_nonzeros, rows.data(), cols.data(), nullptr);
+    nlp_->eval_h(dims.variables, x.data(), true, sigma, dims.constraints, lambda.data(), true,
+                 dims.hessian_nonzeros, nullptr, nullptr, values.data());
+    std::vector<double> dense(static_cast<std::size_t>(dims.variables * dims.variables), 0.0);
+    for (std::size_t e = 0; e < values.size(); ++e) {
+      ASSERT_GE(rows[e], cols[e]) << "lower triangle only";
+      dense[static_cast<std::size_t>(rows[e] * dims.variables + cols[e])] = values[e];
+      dense[static_cast<std::size_t>(cols[e] * dims.variables + rows[e])] = values[e];
+    }
+    // Gradient of the Lagrangian sigma f + lambda' g from the exact first derivatives.
+    auto lagrangian_gradient = [&](const std::vector<double>& at) {
+      std::vector<double> grad(static_cast<std::size_t>(dims.variables));
+      nlp_->eval_grad_f(dims.variables, at.data(), true, grad.data());
+      for (auto& g : grad) g *= sigma;
+      std::vector<Ipopt::Index> r(static_cast<std::size_t>(dims.jacobian_nonzeros));
+      std::vector<Ipopt::Index> c(r.size());
+      std::vector<double> v(r.size());
+      nlp_->eval_jac_g(dims.variables, at.data(), true, dims.constraints, dims.jacobian_nonzeros,
+                       r.data(), c.data(), nullptr);
+      nlp_->eval_jac_g(dims.variables, at.data(), false, dims.constraints,
+                       dims.jacobian_nonzeros, nullptr, nullptr, v.data());
+      for (std::size_t e = 0; e < v.size(); ++e) {
+        grad[static_cast<std::size_t>(c[e])] += lambda[static_cast<std::size_t>(r[e])] * v[e];
+      }
+      return grad;
+    };
+    for (int j = 0; j < dims.variables; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[static_cast<std::size_t>(j)]));
+      std::vector<double> xp = x, xm = x;
+      xp[static_cast<std::size_t>(j)] += h;
+      xm[static_cast<std::size_t>(j)] -= h;
+      const auto gp = lagrangian_gradient(xp);
+      const auto gm = lagrangian_gradient(xm);
+      for (int i = 0; i < dims.variables; ++i) {
+        const double fd = (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
+        const double exact = dense[static_cast<std::size_t>(i * dims.variables + j)];
+        ASSERT_NEAR(exact, fd, 2e-5 * std::max(1.0, std::abs(fd))) << "H(" << i << "," << j << ")";
+      }
+    }
+  }
+}
+
+TEST(VehicleModel, SteadyLeftTurnHasPositiveYawRateAndNegativeRoll) {
+  const VehicleParameters p;
+  const double speed = 15.0;
+  const double radius = 50.0;          // left curve: kappa = +1/50
+  const double yaw_rate = speed / radius;
+  const double roll = steady_turn_roll(p, speed, yaw_rate);
+  EXPECT_LT(roll, 0.0);
+  // Close to the ideal lean atan(u^2 / (g R)), a little more for the tyre width and the wheels'
+  // gyroscopic moment.
+  const double ideal = std::atan(speed * speed / (p.g * radius));
+  EXPECT_GT(-roll, ideal);
+  EXPECT_LT(-roll, ideal + 0.08);
+  EXPECT_NEAR(roll_acceleration(p, 0.0, roll, yaw_rate, speed), 0.0, 1e-9);
+  // Mirror image for a right turn.
+  EXPECT_NEAR(steady_turn_roll(p, speed, -yaw_rate), -roll, 1e-12);
+}
+
+TEST(VehicleModel, UprightWithoutYawIsAnEquilibriumAndLeaningFallsFurther) {
+  const VehicleParameters p;
+  EXPECT_DOUBLE_EQ(roll_acceleration(p, 0.0, 0.0, 0.0, 20.0), 0.0);
+  EXPECT_GT(roll_acceleration(p, 0.0, 0.1, 0.0, 20.0), 0.0);   // leaning right falls right
+  EXPECT_LT(roll_acceleration(p, 0.0, -0.1, 0.0, 20.0), 0.0);
+}
+
+TEST(VehicleModel, SpaceDynamicsAreTimeDynamicsOverSpeed) {
+  const VehicleParameters p;
+  double z[kNodeVariables] = {0.1, -0.2, 0.3, 0.05, 20.0, 1.0, 0.5, 0.02, 2.0, 0.1, 0.0};
+  double dx[kNodeStates];
+  const double kappa = 0.01;
+  space_dynamics(p, z, kappa, dx);
+  const double dt_ds = (1.0 - 0.5 * kappa) / (20.0 * std::cos(0.02));
+  EXPECT_NEAR(dx[kSpeed], dt_ds * 1.0, 1e-12);       // du/ds = a_x dt/ds
+  EXPECT_NEAR(dx[kAccel], dt_ds * 2.0, 1e-12);
+  EXPECT_NEAR(dx[kOffset], dt_ds * 20.0 * std::sin(0.02), 1e-12);
+  EXPECT_NEAR(dx[kHeading], dt_ds * 0.3 - kappa, 1e-12);
+}
+
+}  // namespace
+}  // namespace aras::cw

@@ -1,0 +1,209 @@
+// Properties of every returned preview manoeuvre: it satisfies its own dynamics, the friction
+// ellipse, the envelope and the lane; it ends in steady motion; its shape is the paper's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "aras/cw/preview_planner.hpp"
+#include "shipped_options.hpp"
+#include "synthetic_road.hpp"
+
+namespace aras::cw {
+namespace {
+
+using testing::Curve;
+using testing::SyntheticRoad;
+
+class Planner : public ::testing::Test {
+ protected:
+  CwOptions options_ = testing::shipped_options();
+  PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
+
+  static VehicleState cruising(double speed, double accel = 0.0) {
+    VehicleState state;
+    state.speed = speed;
+    state.accel_x = accel;
+    return state;
+  }
+};
+
+// x(s) of the plan's node variables between nodes k and k+1 by RK4 on the space-domain model with
+// inputs and curvature linear in s, as the collocation assumes.
+std::array<double, kNodeStates> integrate_interval(const VehicleParameters& vehicle,
+                                                   const PreviewManoeuvre& p, std::size_t k) {
+  auto node = [&](std::size_t i) {
+    std::array<double, kNodeVariables> z{};
+    z[kRollRate] = p.omega_phi[i], z[kRoll] = p.phi[i], z[kYawRate] = p.omega_psi[i];
+    z[kYawAccel] = p.a_psi[i], z[kSpeed] = p.u[i], z[kAccel] = p.a_x[i];
+    z[kOffset] = p.n[i], z[kHeading] = p.alpha[i], z[kJerk] = p.j_x[i], z[kYawJerk] = p.j_psi[i];
+    return z;
+  };
+  const auto z0 = node(k);
+  const auto z1 = node(k + 1);
+  const double length = p.s[k + 1] - p.s[k];
+  const int substeps = 20;
+  const double h = length / substeps;
+  std::array<double, kNodeStates> x{};
+  std::copy_n(z0.begin(), kNodeStates, x.begin());
+  auto derivative = [&](const std::array<double, kNodeStates>& state, double f) {
+    std::array<double, kNodeVariables> z{};
+    std::copy_n(state.begin(), kNodeStates, z.begin());
+    z[kJerk] = z0[kJerk] + f * (z1[kJerk] - z0[kJerk]);
+    z[kYawJerk] = z0[kYawJerk] + f * (z1[kYawJerk] - z0[kYawJerk]);
+    const double kappa = p.kappa[k] + f * (p.kappa[k + 1] - p.kappa[k]);
+    std::array<double, kNodeStates> dx{};
+    space_dynamics(vehicle, z.data(), kappa, dx.data());
+    return dx;
+  };
+  for (int i = 0; i < substeps; ++i) {
+    const double f = static_cast<double>(i) / substeps;
+    const double df = 1.0 / substeps;
+    auto add = [](std::array<double, kNodeStates> a, const std::array<double, kNodeStates>& b,
+                  double scale) {
+      for (int j = 0; j < kNodeStates; ++j) a[j] += scale * b[j];
+      return a;
+    };
+    const auto k1 = derivative(x, f);
+    const auto k2 = derivative(add(x, k1, h / 2), f + df / 2);
+    const auto k3 = derivative(add(x, k2, h / 2), f + df / 2);
+    const auto k4 = derivative(add(x, k3, h), f + df);
+    for (int j = 0; j < kNodeStates; ++j) x[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  return x;
+}
+
+void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
+  ASSERT_EQ(p.status, PlanStatus::kOk);
+  ASSERT_GE(p.size(), 101u);
+  const double margin = o.planner.lane_margin;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double a_y = p.u[k] * p.omega_psi[k];
+    const double ellipse = std::pow(p.a_x[k] / o.friction.ax_max, 2) +
+                           std::pow(a_y / o.friction.ay_max, 2);
+    EXPECT_LE(ellipse, 1.0 + 1e-6) << "friction ellipse at node " << k;
+    EXPECT_LE(envelope_use(o.rider, p.a_x[k], a_y), 1.0 + 1e-3) << "envelope at node " << k;
+    EXPECT_LE(p.n[k], p.b_left[k] - margin + 1e-6) << "left lane limit at node " << k;
+    EXPECT_GE(p.n[k], p.b_right[k] + margin - 1e-6) << "right lane limit at node " << k;
+  }
+  // Each interval: re-integrating the plan's inputs from its node reaches the next node. The
+  // roll mode is unstable (time constant ~0.3 s), so this is checked interval by interval.
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    const auto x = integrate_interval(o.vehicle, p, k);
+    const double ds = p.s[k + 1] - p.s[k];
+    EXPECT_NEAR(x[kSpeed], p.u[k + 1], 2e-3 * ds) << "speed, interval " << k;
+    EXPECT_NEAR(x[kAccel], p.a_x[k + 1], 2e-3 * ds) << "a_x, interval " << k;
+    EXPECT_NEAR(x[kYawRate], p.omega_psi[k + 1], 2e-4 * ds) << "yaw rate, interval " << k;
+    EXPECT_NEAR(x[kRoll], p.phi[k + 1], 2e-3 * ds) << "roll, interval " << k;
+    EXPECT_NEAR(x[kRollRate], p.omega_phi[k + 1], 1e-2 * ds) << "roll rate, interval " << k;
+    EXPECT_NEAR(x[kOffset], p.n[k + 1], 2e-3 * ds) << "offset, interval " << k;
+    EXPECT_NEAR(x[kHeading], p.alpha[k + 1], 2e-4 * ds) << "heading, interval " << k;
+  }
+  // The time axis is the integral of dt/ds = (1 - n kappa) / (u cos alpha).
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    const double rate = 0.5 * ((1.0 - p.n[k] * p.kappa[k]) / (p.u[k] * std::cos(p.alpha[k])) +
+                               (1.0 - p.n[k + 1] * p.kappa[k + 1]) /
+                                   (p.u[k + 1] * std::cos(p.alpha[k + 1])));
+    EXPECT_NEAR(p.t[k + 1] - p.t[k], rate * (p.s[k + 1] - p.s[k]), 1e-9);
+  }
+  // Eq. 11: steady motion at the lane centre at the horizon's end.
+  const std::size_t last = p.size() - 1;
+  EXPECT_NEAR(p.omega_phi[last], 0.0, 1e-6);
+  EXPECT_NEAR(p.a_psi[last], 0.0, 1e-6);
+  EXPECT_NEAR(p.a_x[last], 0.0, 1e-6);
+  EXPECT_NEAR(p.n[last], 0.0, 1e-6);
+  EXPECT_NEAR(p.alpha[last], 0.0, 1e-6);
+}
+
+TEST_F(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
+  // Solve times are the benchmark's business: here every solve may converge.
+  planner_.set_max_solve_time(5.0);
+  SyntheticRoad road;
+  road.curves.push_back(Curve{60.0, 60.0, 80.0, 25.0});
+  road.curves.push_back(Curve{230.0, -40.0, 40.0, 20.0});
+  const auto& plan = planner_.plan(cruising(22.0), road.ahead(0.0));
+  expect_plan_is_consistent(plan, options_);
+  EXPECT_DOUBLE_EQ(plan.s.front(), 0.0);
+  EXPECT_GE(plan.s.back(), std::max(options_.planner.min_horizon, 6.0 * 22.0) - 1e-9);
+  EXPECT_DOUBLE_EQ(plan.u.front(), 22.0);
+  // Warm-started plans further on are just as consistent.
+  for (const double s : {10.0, 20.0, 40.0}) {
+    expect_plan_is_consistent(planner_.plan(cruising(21.0, -1.0), road.ahead(s)), options_);
+  }
+}
+
+TEST_F(Planner, ApexSpeedIsTheComfortableCorneringSpeed) {
+  SyntheticRoad road;
+  const double radius = 60.0;
+  road.curves.push_back(Curve{40.0, radius, 200.0, 20.0});
+  const auto& plan = planner_.plan(cruising(14.0), road.ahead(0.0));
+  ASSERT_EQ(plan.status, PlanStatus::kOk);
+  // Speed and lateral acceleration 60 m into the arc.
+  std::size_t mid = 0;
+  while (plan.s[mid] < 120.0) ++mid;
+  const double comfortable = std::sqrt(options_.rider.ay_max * radius);
+  EXPECT_GT(plan.u[mid], 0.9 * comfortable);
+  EXPECT_LT(plan.u[mid], 1.05 * comfortable);
+  EXPECT_LE(plan.u[mid] * plan.omega_psi[mid], options_.rider.ay_max + 1e-3);
+  // ISO 8855 on the left arc: yaw rate positive, roll negative (leaning left).
+  EXPECT_GT(plan.omega_psi[mid], 0.0);
+  EXPECT_LT(plan.phi[mid], -0.3);
+}
+
+// (d) of the warning behaviours, Fig. 6: with a positive initial a_x before a curve the preview
+// speed first rises, reaches its minimum inside the curve and rises again at the exit.
+TEST_F(Planner, PositiveInitialAccelerationGivesThePapersSpeedShape) {
+  SyntheticRoad road;
+  const Curve curve{60.0, 30.0, 30.0, 15.0};
+  road.curves.push_back(curve);
+  const auto& plan = planner_.plan(cruising(16.0, 1.5), road.ahead(0.0));
+  ASSERT_EQ(plan.status, PlanStatus::kOk);
+  EXPECT_GT(plan.u[3], plan.u[0]) << "speed first rises";
+  const auto lowest = std::min_element(plan.u.begin(), plan.u.end()) - plan.u.begin();
+  const double s_min = plan.s[static_cast<std::size_t>(lowest)];
+  EXPECT_GE(s_min, curve.start) << "minimum before the curve";
+  EXPECT_LE(s_min, curve.start + 2 * curve.transition + curve.arc_length) << "minimum after it";
+  EXPECT_GT(plan.u.back(), plan.u[static_cast<std::size_t>(lowest)] + 0.5) << "rises at the exit";
+}
+
+TEST_F(Planner, OvertimeGivesTheLastPlanShiftedAndDegraded) {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{120.0, 50.0, 40.0, 20.0});
+  const PreviewManoeuvre first = planner_.plan(cruising(20.0), road.ahead(0.0));
+  ASSERT_EQ(first.status, PlanStatus::kOk);
+  std::size_t at_10m = 0;
+  while (first.s[at_10m] < 10.0 - 1e-9) ++at_10m;
+
+  planner_.set_max_solve_time(1e-7);
+  const auto& degraded = planner_.plan(cruising(20.0), road.ahead(10.0));
+  EXPECT_EQ(degraded.status, PlanStatus::kDegraded);
+  EXPECT_DOUBLE_EQ(degraded.s.front(), 10.0);
+  const double f = (10.0 - first.s[at_10m - 1]) / (first.s[at_10m] - first.s[at_10m - 1]);
+  EXPECT_NEAR(degraded.u.front(), first.u[at_10m - 1] + f * (first.u[at_10m] - first.u[at_10m - 1]),
+              1e-9);
+  EXPECT_LT(degraded.solve_time, 0.05) << "the cap bounds the solve";
+
+  PlannerOptions hurried = options_.planner;
+  hurried.max_cold_solve_time = 1e-7;
+  PreviewPlanner fresh(hurried, options_.vehicle, options_.rider, options_.friction);
+  EXPECT_EQ(fresh.plan(cruising(20.0), road.ahead(0.0)).status, PlanStatus::kFailed)
+      << "no previous plan to fall back on";
+}
+
+TEST_F(Planner, WarmStartNeedsFewerIterationsThanACold) {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{150.0, 50.0, 40.0, 20.0});
+  ASSERT_EQ(planner_.plan(cruising(20.0), road.ahead(0.0)).status, PlanStatus::kOk);
+  const int warm = planner_.plan(cruising(20.0), road.ahead(2.0)).iterations;
+  planner_.reset();
+  const int cold = planner_.plan(cruising(20.0), road.ahead(2.0)).iterations;
+  EXPECT_LT(warm, cold);
+}
+
+TEST_F(Planner, TooShortARoadAheadFails) {
+  SyntheticRoad road;
+  EXPECT_EQ(planner_.plan(cruising(20.0), road.ahead(0.0, 30.0)).status, PlanStatus::kFailed);
+}
+
+}  // namespace
+}  // namespace aras::cw

@@ -1,0 +1,180 @@
+// The warning behaviours of paper 2.2, each on an approach replayed plan by plan at 10 Hz with the
+// shipped configuration: (a) constant speed too high for the curve, (b) a rider already slowing
+// as the preview does, (c) the warning clears once the rider's deceleration matches, (e) a
+// straight road. (d), the shape of the preview with a positive initial a_x, is in planner_test.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "approach.hpp"
+#include "shipped_options.hpp"
+
+namespace aras::cw {
+namespace {
+
+using testing::Curve;
+using testing::ride;
+using testing::Rider;
+using testing::SyntheticRoad;
+
+constexpr double kCurveStart = 300.0;  // [m]
+
+SyntheticRoad curve_ahead() {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{kCurveStart, 50.0, 60.0, 20.0});
+  return road;
+}
+
+class WarningBehaviour : public ::testing::Test {
+ protected:
+  CwOptions options_ = testing::shipped_options();
+  PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
+  CurveWarning warning_{options_.warning};
+};
+
+const testing::ApproachStep* first_warning(const std::vector<testing::ApproachStep>& steps) {
+  for (const auto& step : steps) {
+    if (step.warning.level == WarningLevel::kCautionary ||
+        step.warning.level == WarningLevel::kImminent) {
+      return &step;
+    }
+  }
+  return nullptr;
+}
+
+void print(const std::vector<testing::ApproachStep>& steps) {
+  for (const auto& step : steps) {
+    std::printf("d=%6.1f u=%5.2f ax=%5.2f j0=%6.2f level=%s status=%d it=%d\n",
+                kCurveStart - step.s, step.state.speed, step.state.accel_x,
+                step.warning.initial_jerk, to_string(step.warning.level),
+                static_cast<int>(step.plan.status), step.plan.iterations);
+  }
+}
+
+// (a) 25 m/s (90 km/h) towards a 50 m radius curve, whose comfortable apex speed is about 14 m/s.
+TEST_F(WarningBehaviour, ConstantSpeedTooFastIsWarnedTwoToThreeSecondsBeforeTheCurve) {
+  const auto steps = ride(planner_, warning_, curve_ahead(), 0.0, kCurveStart, 25.0, 0.0,
+                          Rider::kHoldsAcceleration);
+  if (::testing::Test::HasFailure() || std::getenv("ARAS_CW_PRINT")) print(steps);
+  const auto* warned = first_warning(steps);
+  ASSERT_NE(warned, nullptr) << "no warning before the curve";
+  const double distance = kCurveStart - warned->s;
+  EXPECT_GE(warned->warning.time_to_curve, 2.0) << "warned only " << distance << " m before";
+  EXPECT_LE(warned->warning.time_to_curve, 3.0) << "warned already " << distance << " m before";
+  EXPECT_NEAR(warned->warning.distance_to_curve, distance, 1.0);
+  EXPECT_EQ(warned->warning.level, WarningLevel::kCautionary) << "CAUTIONARY comes first";
+  bool imminent = false;
+  for (const auto& step : steps) {
+    if (kCurveStart - step.s >= 180.0) {
+      EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << kCurveStart - step.s;
+    }
+    if (step.warning.level == WarningLevel::kImminent) {
+      imminent = true;
+      EXPECT_GT(step.s, warned->s) << "IMMINENT before CAUTIONARY";
+    }
+    EXPECT_NE(step.plan.status, PlanStatus::kFailed);
+  }
+  EXPECT_TRUE(imminent) << "the warning should become IMMINENT as the curve gets closer";
+  EXPECT_LT(warned->warning.recommended_accel, -0.5) << "the advice is to slow down";
+  EXPECT_GT(warned->warning.risk_index, 0.0);
+}
+
+// (b) The rider slows as the preview does from well before the curve: the same place that warned
+// the constant-speed rider gives no warning.
+TEST_F(WarningBehaviour, RiderAlreadySlowingAsThePreviewIsNotWarned) {
+  const auto steps = ride(planner_, warning_, curve_ahead(), 100.0, kCurveStart, 25.0, 0.0,
+                          Rider::kFollowsPreview);
+  if (std::getenv("ARAS_CW_PRINT")) print(steps);
+  bool slowing_where_warned = false;
+  for (const auto& step : steps) {
+    EXPECT_EQ(step.warning.level, WarningLevel::kNone)
+        << "warned " << kCurveStart - step.s << " m before the curve at a_x "
+        << step.state.accel_x;
+    const double distance = kCurveStart - step.s;
+    if (distance < 60.0 && distance > 40.0 && step.state.accel_x < -1.0) slowing_where_warned = true;
+  }
+  EXPECT_TRUE(slowing_where_warned) << "the rider should be braking 40-60 m before the curve";
+}
+
+// (c) The warned rider starts doing what the preview says: the warning clears within 1 s.
+TEST_F(WarningBehaviour, WarningClearsWithinOneSecondOnceTheRiderSlows) {
+  const auto steps =
+      ride(planner_, warning_, curve_ahead(), 0.0, kCurveStart, 25.0, 0.0,
+           Rider::kHoldsAcceleration, 0.1, [](const testing::ApproachStep& step) {
+             return step.warning.level != WarningLevel::kNone;
+           });
+  if (std::getenv("ARAS_CW_PRINT")) print(steps);
+  const auto* warned = first_warning(steps);
+  ASSERT_NE(warned, nullptr);
+  double cleared_at = -1.0;
+  for (const auto& step : steps) {
+    if (step.time > warned->time && step.warning.level == WarningLevel::kNone) {
+      cleared_at = step.time;
+      break;
+    }
+  }
+  ASSERT_GE(cleared_at, 0.0) << "the warning never cleared";
+  EXPECT_LE(cleared_at - warned->time, 1.0 + 1e-9);
+}
+
+// (e) No curve, no warning, whatever the speed.
+TEST_F(WarningBehaviour, StraightRoadNeverWarns) {
+  const SyntheticRoad straight;
+  for (const double speed : {15.0, 30.0}) {
+    planner_.reset();
+    const auto steps = ride(planner_, warning_, straight, 0.0, 150.0, speed, 0.0,
+                            Rider::kHoldsAcceleration, 0.2);
+    for (const auto& step : steps) {
+      EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "at " << speed << " m/s";
+      EXPECT_DOUBLE_EQ(step.warning.distance_to_curve, -1.0);
+    }
+  }
+}
+
+TEST(CurveWarningLogic, FailedPlansHoldTheLevelThenBecomeUnavailable) {
+  WarningOptions options;
+  CurveWarning warning(options);
+  PreviewManoeuvre plan;
+  plan.resize(3);
+  plan.status = PlanStatus::kOk;
+  plan.t = {0.0, 0.5, 1.0};
+  plan.s = {0.0, 10.0, 20.0};
+  plan.j_x = {-6.0, -6.0, -6.0};
+  RoadAhead road;
+  road.distance_to_next_curve = 40.0;
+  EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kCautionary);
+  EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kImminent);
+  EXPECT_DOUBLE_EQ(warning.decision().time_to_curve, 2.0);
+  PreviewManoeuvre failed;
+  failed.status = PlanStatus::kFailed;
+  EXPECT_EQ(warning.update(0.2, failed, 20.0, road).level, WarningLevel::kImminent);
+  EXPECT_EQ(warning.update(1.1, failed, 20.0, road).level, WarningLevel::kImminent);
+  EXPECT_EQ(warning.update(1.3, failed, 20.0, road).level, WarningLevel::kUnavailable);
+  plan.j_x = {0.0, 0.0, 0.0};
+  EXPECT_EQ(warning.update(1.4, plan, 20.0, road).level, WarningLevel::kNone);
+}
+
+TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {
+  WarningOptions options;  // cautionary -3, hysteresis 1, hold 0.5 s
+  CurveWarning warning(options);
+  PreviewManoeuvre plan;
+  plan.resize(2);
+  plan.status = PlanStatus::kOk;
+  plan.t = {0.0, 1.0};
+  plan.s = {0.0, 20.0};
+  RoadAhead road;
+  auto level_at = [&](double now, double jerk) {
+    plan.j_x = {jerk, jerk};
+    return warning.update(now, plan, 20.0, road).level;
+  };
+  EXPECT_EQ(level_at(0.0, -3.1), WarningLevel::kCautionary);
+  EXPECT_EQ(level_at(0.6, -2.5), WarningLevel::kCautionary) << "inside the hysteresis band";
+  EXPECT_EQ(level_at(0.7, -2.9), WarningLevel::kCautionary);
+  EXPECT_EQ(level_at(0.8, -1.5), WarningLevel::kNone) << "past the band and the hold time";
+  EXPECT_EQ(level_at(0.9, -3.2), WarningLevel::kCautionary);
+  EXPECT_EQ(level_at(1.0, 0.0), WarningLevel::kCautionary) << "held for 0.5 s";
+  EXPECT_EQ(level_at(1.5, 0.0), WarningLevel::kNone);
+}
+
+}  // namespace
+}  // namespace aras::cw
