@@ -5,3 +5,9 @@ target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aras_cw_core PUBLIC aras_config PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
 aras_project_warnings(aras_cw_core)
+
+# The node: IDL <-> core conversion and wiring only.
+add_executable(aras-cw node/main.cpp)
+target_link_libraries(aras-cw PRIVATE aras_cw_core aras_runtime)
+aras_project_warnings(aras-cw)
+install(TARGETS aras-cw RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

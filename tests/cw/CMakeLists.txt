@@ -9,3 +9,20 @@ target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 aras_project_warnings(cw_unit_tests)
 gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
+add_executable(cw_feeder cw_feeder.cpp)
+target_link_libraries(cw_feeder PRIVATE aras_cw_core aras_runtime)
+aras_project_warnings(cw_feeder)
+
+add_test(NAME cw.node_warns_on_the_bus
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cw_node_test.py
+                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:cw_feeder> $<TARGET_FILE:aras-topic>)
+set_tests_properties(cw.node_warns_on_the_bus PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "ARAS_DOMAIN_ID=20")
+
+# Speed, not behaviour: built with the tests, run by hand (figures in the README).
+add_executable(cw_planner_benchmark planner_benchmark.cpp)
+target_link_libraries(cw_planner_benchmark PRIVATE aras_cw_core benchmark::benchmark)
+target_compile_definitions(cw_planner_benchmark PRIVATE
+  ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
+aras_project_warnings(cw_planner_benchmark)

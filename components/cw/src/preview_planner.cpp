@@ -32,7 +32,10 @@ struct PreviewPlanner::Impl {
   PlannerOptions options;
   detail::StageParameters stage;
   Ipopt::SmartPtr<detail::PreviewNlp> nlp;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> cold_app;  // from a guess: adaptive barrier
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> warm_app;  // from the shifted plan: warm start
+  bool cold_used = false;  // each app has seen the problem once: ReOptimize from then on
+  bool warm_used = false;
 
   // A primal-dual point on its grid.
   struct GridPoint {
@@ -43,7 +46,6 @@ struct PreviewPlanner::Impl {
   };
   GridPoint last;  // the last converged plan: published, shifted, when a solve fails
   GridPoint warm;  // where the next solve starts: the last plan, or a capped solve's iterate
-  bool structure_known = false;  // Ipopt has seen the problem once: ReOptimize from now on
 
   PreviewManoeuvre result;
 
@@ -64,7 +66,15 @@ struct PreviewPlanner::Impl {
     last.point = warm.point = nlp->point();
     result.resize(static_cast<std::size_t>(nlp->dims().nodes));
 
-    app = IpoptApplicationFactory();
+    // Two solver instances with fixed strategies: options that shape Ipopt's algorithm (barrier
+    // update, initialisation) are read when it is built, not on ReOptimizeTNLP.
+    cold_app = make_application(options, false);
+    warm_app = make_application(options, true);
+  }
+
+  static Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const PlannerOptions& options,
+                                                                   bool warm) {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(true);
     auto& ipopt = *app->Options();
     ipopt.SetIntegerValue("print_level", 0);
@@ -75,7 +85,19 @@ struct PreviewPlanner::Impl {
     ipopt.SetNumericValue("acceptable_tol", 10.0 * options.tolerance);
     ipopt.SetIntegerValue("acceptable_iter", 5);
     ipopt.SetIntegerValue("max_iter", options.max_iterations);
+    if (warm) {
+      // Close to the solution: primal and multipliers from the shifted plan, a small fixed
+      // barrier parameter instead of the adaptive search's extra linear solves.
+      ipopt.SetStringValue("warm_start_init_point", "yes");
+      ipopt.SetNumericValue("warm_start_bound_push", 1e-6);
+      ipopt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+      ipopt.SetStringValue("mu_strategy", "monotone");
+      ipopt.SetNumericValue("mu_init", 1e-5);
+    } else {
+      ipopt.SetStringValue("mu_strategy", "adaptive");
+    }
     app->Initialize("");  // no ipopt.opt from the working directory: behaviour is config/ only
+    return app;
   }
 
   void set_problem(const VehicleState& state, const RoadAhead& road, double ds) {
@@ -242,34 +264,26 @@ struct PreviewPlanner::Impl {
     const double ds = horizon / (nlp->dims().nodes - 1);
     set_problem(state, road, ds);
 
-    auto& ipopt = *app->Options();
-    if (warm.valid) {
+    const bool warm_start = warm.valid;
+    if (warm_start) {
       shift(warm, road.s, ds, nlp->point());
       const double* lo = nlp->data().lower.data();
       std::copy_n(lo, kNodeStates, nlp->point().x.data());  // the measured initial state
-      ipopt.SetStringValue("warm_start_init_point", "yes");
-      ipopt.SetNumericValue("warm_start_bound_push", 1e-6);
-      ipopt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-      // A warm start is close to the solution: a small fixed barrier parameter, no adaptive
-      // mu search (whose extra solves would double the cost of an iteration).
-      ipopt.SetStringValue("mu_strategy", "monotone");
-      ipopt.SetNumericValue("mu_init", 1e-5);
     } else {
-      ipopt.SetStringValue("mu_strategy", "adaptive");
       cold_start(state, ds);
-      ipopt.SetStringValue("warm_start_init_point", "no");
-      ipopt.SetNumericValue("mu_init", 0.1);
     }
 
     nlp->reset_solution();
-    const double cap = warm.valid ? options.max_solve_time : options.max_cold_solve_time;
+    const double cap = warm_start ? options.max_solve_time : options.max_cold_solve_time;
     nlp->set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(cap)));
+    Ipopt::IpoptApplication& app = warm_start ? *warm_app : *cold_app;
+    bool& used = warm_start ? warm_used : cold_used;
+    const Ipopt::SmartPtr<Ipopt::TNLP> problem(GetRawPtr(nlp));
     const Ipopt::ApplicationReturnStatus status =
-        structure_known ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)))
-                        : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-    structure_known = true;
-    if (auto stats = app->Statistics(); IsValid(stats)) result.iterations = stats->IterationCount();
+        used ? app.ReOptimizeTNLP(problem) : app.OptimizeTNLP(problem);
+    used = true;
+    if (auto stats = app.Statistics(); IsValid(stats)) result.iterations = stats->IterationCount();
 
     const bool converged =
         nlp->solution_valid() &&

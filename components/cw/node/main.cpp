@@ -1,0 +1,220 @@
+// aras-cw: the Curve Warning node. Subscribes aras/state/vehicle and aras/road/ahead, plans the
+// preview manoeuvre at the configured rate and publishes aras/cw/preview and the CURVE_WARNING
+// instance of aras/warning; UNAVAILABLE while an input is stale or invalid.
+//   aras-cw [--config FILE]   (default: config/cw/cw.yaml of the installation or source tree)
+// A bad configuration is a one-line error and exit code 2, before the node joins the bus.
+#include <cstdio>
+#include <string>
+
+#include "aras/cw/curve_warning.hpp"
+#include "aras/cw/options.hpp"
+#include "aras/cw/preview_planner.hpp"
+#include "aras/msg/cwPubSubTypes.h"
+#include "aras/msg/roadPubSubTypes.h"
+#include "aras/msg/statePubSubTypes.h"
+#include "aras/msg/warningPubSubTypes.h"
+#include "aras/runtime/node.hpp"
+
+namespace {
+
+using aras::runtime::ConfigError;
+using aras::runtime::ConfigNode;
+using aras::runtime::HealthState;
+
+aras::msg::WarningLevel to_idl(aras::cw::WarningLevel level) {
+  switch (level) {
+    case aras::cw::WarningLevel::kNone:
+      return aras::msg::WARNING_LEVEL_NONE;
+    case aras::cw::WarningLevel::kCautionary:
+      return aras::msg::WARNING_LEVEL_CAUTIONARY;
+    case aras::cw::WarningLevel::kImminent:
+      return aras::msg::WARNING_LEVEL_IMMINENT;
+    case aras::cw::WarningLevel::kUnavailable:
+      return aras::msg::WARNING_LEVEL_UNAVAILABLE;
+  }
+  return aras::msg::WARNING_LEVEL_UNAVAILABLE;
+}
+
+aras::msg::PlanStatus to_idl(aras::cw::PlanStatus status) {
+  switch (status) {
+    case aras::cw::PlanStatus::kOk:
+      return aras::msg::PLAN_STATUS_OK;
+    case aras::cw::PlanStatus::kDegraded:
+      return aras::msg::PLAN_STATUS_DEGRADED;
+    case aras::cw::PlanStatus::kFailed:
+      return aras::msg::PLAN_STATUS_FAILED;
+  }
+  return aras::msg::PLAN_STATUS_FAILED;
+}
+
+// The planner's initial state: dynamics from fusion, lane coordinates from the digital road.
+aras::cw::VehicleState to_core(const aras::msg::VehicleState& state,
+                               const aras::msg::RoadAhead& road) {
+  aras::cw::VehicleState out;
+  out.speed = state.speed();
+  out.accel_x = state.accel_x();
+  out.yaw_rate = state.yaw_rate();
+  out.yaw_accel = state.yaw_accel();
+  out.roll = state.roll();
+  out.roll_rate = state.roll_rate();
+  out.offset = road.n();
+  out.heading = road.alpha();
+  return out;
+}
+
+// False (and `why` set) when the sample cannot be planned on.
+bool to_core(const aras::msg::RoadAhead& road, aras::cw::RoadAhead& out, std::string& why) {
+  const std::size_t samples = road.kappa().size();
+  if (samples < 2 || road.b_left().size() != samples || road.b_right().size() != samples ||
+      !(road.sample_spacing() > 0.0)) {
+    why = "aras/road/ahead: inconsistent sample arrays or spacing";
+    return false;
+  }
+  out.s = road.s();
+  out.spacing = road.sample_spacing();
+  out.kappa = road.kappa();
+  out.b_left = road.b_left();
+  out.b_right = road.b_right();
+  out.distance_to_next_curve = road.distance_to_next_curve();
+  return true;
+}
+
+void to_idl(const aras::cw::PreviewManoeuvre& plan, aras::msg::PreviewManoeuvre& out) {
+  out.status(to_idl(plan.status));
+  out.solve_time(plan.solve_time);
+  out.iterations(static_cast<std::uint32_t>(plan.iterations));
+  out.cost(plan.cost);
+  out.s(plan.s);
+  out.t(plan.t);
+  out.u(plan.u);
+  out.a_x(plan.a_x);
+  out.j_x(plan.j_x);
+  out.omega_psi(plan.omega_psi);
+  out.a_psi(plan.a_psi);
+  out.j_psi(plan.j_psi);
+  out.phi(plan.phi);
+  out.omega_phi(plan.omega_phi);
+  out.n(plan.n);
+  out.alpha(plan.alpha);
+  out.kappa(plan.kappa);
+}
+
+void to_idl(const aras::cw::WarningDecision& decision, aras::msg::Warning& out) {
+  out.function(aras::msg::ARAS_FUNCTION_CURVE_WARNING);
+  out.level(to_idl(decision.level));
+  out.risk_index(decision.risk_index);
+  out.distance_to_event(decision.distance_to_curve);
+  out.time_to_event(decision.time_to_curve);
+  out.recommended_accel(decision.recommended_accel);
+  out.reason(decision.reason);
+}
+
+std::string default_config_file() {
+  const std::string profiles = aras::runtime::default_dds_profiles_file();
+  // <config>/dds/aras_profiles.xml -> <config>/cw/cw.yaml
+  return profiles.substr(0, profiles.rfind("/dds/")) + "/cw/cw.yaml";
+}
+
+int run(int argc, char** argv) {
+  std::string config_file = default_config_file();
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--config" && i + 1 < argc) {
+      config_file = argv[++i];
+    } else {
+      std::fprintf(stderr, "aras-cw: unknown argument '%s'\nusage: aras-cw [--config FILE]\n",
+                   arg.c_str());
+      return 2;
+    }
+  }
+  const ConfigNode config = ConfigNode::load_file(config_file);
+  const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
+  const aras::cw::CwOptions options = aras::cw::load_cw_options(config, dir + "profiles");
+  const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "cw");
+  config.finish();
+
+  aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
+                                   options.friction);
+  const double period = 1.0 / options.plan_rate;
+  // A solve may use most of a period, never more than configured.
+  planner.set_max_solve_time(std::min(options.planner.max_solve_time, 0.8 * period));
+  aras::cw::CurveWarning warning(options.warning);
+
+  aras::runtime::Node node(node_options);
+  auto& preview_writer = node.advertise<aras::msg::PreviewManoeuvrePubSubType>("aras/cw/preview");
+  auto& warning_writer = node.advertise<aras::msg::WarningPubSubType>("aras/warning");
+
+  aras::msg::VehicleState state;
+  aras::msg::RoadAhead road;
+  bool have_state = false;
+  bool have_road = false;
+  auto& state_input = node.subscribe<aras::msg::VehicleStatePubSubType>(
+      "aras/state/vehicle", [&](const aras::msg::VehicleState& sample) {
+        state = sample;
+        have_state = true;
+      });
+  auto& road_input = node.subscribe<aras::msg::RoadAheadPubSubType>(
+      "aras/road/ahead", [&](const aras::msg::RoadAhead& sample) {
+        road = sample;
+        have_road = true;
+      });
+
+  aras::cw::RoadAhead road_ahead;
+  aras::msg::PreviewManoeuvre preview;
+  aras::msg::Warning warning_sample;
+  node.every(period, [&] {
+    const double now = aras::runtime::ns_to_s(
+        static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+    std::string why;
+    if (!have_state || !state_input.fresh()) {
+      why = "aras/state/vehicle: " + state_input.status().reason;
+    } else if (!have_road || !road_input.fresh()) {
+      why = "aras/road/ahead: " + road_input.status().reason;
+    } else if (!state.valid()) {
+      why = "aras/state/vehicle: fusion reports an invalid state";
+    } else if (!road.valid()) {
+      why = "aras/road/ahead: off the map";
+    } else if (!to_core(road, road_ahead, why)) {
+      node.count_drop();
+    }
+    if (!why.empty()) {
+      to_idl(warning.unavailable(now, why), warning_sample);
+      warning_sample.header().stamp_ns(0);
+      warning_writer.publish(warning_sample);
+      node.set_health(HealthState::kDegraded, why);
+      return;
+    }
+
+    const auto& plan = planner.plan(to_core(state, road), road_ahead);
+    to_idl(plan, preview);
+    preview.state_stamp_ns(state.header().stamp_ns());
+    preview.header().stamp_ns(0);
+    preview_writer.publish(preview);
+    to_idl(warning.update(now, plan, state.speed(), road_ahead), warning_sample);
+    warning_sample.header().stamp_ns(0);
+    warning_writer.publish(warning_sample);
+    if (plan.status == aras::cw::PlanStatus::kOk) {
+      node.set_health(HealthState::kOk, "");
+    } else {
+      node.set_health(HealthState::kDegraded,
+                      plan.status == aras::cw::PlanStatus::kDegraded
+                          ? "solver overran or failed: last plan shifted"
+                          : "no valid preview manoeuvre");
+    }
+  });
+  return node.spin();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "aras-cw: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aras-cw: %s\n", e.what());
+    return 1;
+  }
+}
