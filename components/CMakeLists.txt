@@ -1,3 +1,4 @@
 add_subdirectory(runtime)
 add_subdirectory(topic)
+add_subdirectory(road)
 add_subdirectory(cw)

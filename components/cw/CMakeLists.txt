@@ -11,3 +11,9 @@ add_executable(aras-cw node/main.cpp)
 target_link_libraries(aras-cw PRIVATE aras_cw_core aras_runtime)
 aras_project_warnings(aras-cw)
 install(TARGETS aras-cw RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The offline planner on OpenDRIVE roads.
+add_executable(aras-plan tools/aras_plan.cpp)
+target_link_libraries(aras-plan PRIVATE aras_cw_core aras_road_core aras_config)
+aras_project_warnings(aras-plan)
+install(TARGETS aras-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

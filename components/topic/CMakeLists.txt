@@ -1,5 +1,5 @@
-# Core: JSON output and rate statistics, no DDS.
-add_library(aras_topic_core STATIC src/json_writer.cpp src/rate_meter.cpp)
+# Core: rate statistics, no DDS.
+add_library(aras_topic_core STATIC src/rate_meter.cpp)
 target_include_directories(aras_topic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 aras_project_warnings(aras_topic_core)
 

@@ -1,4 +1,5 @@
-add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp)
+add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp
+                                  json_writer_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"

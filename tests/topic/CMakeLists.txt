@@ -1,4 +1,4 @@
-add_executable(topic_unit_tests json_writer_test.cpp rate_meter_test.cpp)
+add_executable(topic_unit_tests rate_meter_test.cpp)
 target_link_libraries(topic_unit_tests PRIVATE aras_topic_core GTest::gtest_main)
 aras_project_warnings(topic_unit_tests)
 gtest_discover_tests(topic_unit_tests)

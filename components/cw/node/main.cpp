@@ -14,6 +14,7 @@
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/node.hpp"
+#include "aras/runtime/paths.hpp"
 
 namespace {
 
@@ -109,14 +110,8 @@ void to_idl(const aras::cw::WarningDecision& decision, aras::msg::Warning& out) 
   out.reason(decision.reason);
 }
 
-std::string default_config_file() {
-  const std::string profiles = aras::runtime::default_dds_profiles_file();
-  // <config>/dds/aras_profiles.xml -> <config>/cw/cw.yaml
-  return profiles.substr(0, profiles.rfind("/dds/")) + "/cw/cw.yaml";
-}
-
 int run(int argc, char** argv) {
-  std::string config_file = default_config_file();
+  std::string config_file = aras::runtime::config_dir() + "/cw/cw.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--config" && i + 1 < argc) {

@@ -64,9 +64,9 @@ double initial_jerk(const PreviewManoeuvre& plan, double window) {
 
 CurveWarning::CurveWarning(const WarningOptions& options) : options_(options) {}
 
-WarningLevel CurveWarning::level_from(double jerk, double excess) const {
+WarningLevel CurveWarning::level_from(double jerk, double excess, WarningLevel level) const {
   // Each threshold is crossed downwards at its value and upwards only past the hysteresis.
-  const int current = rank(decision_.level);
+  const int current = rank(level);
   const double imminent_clear = options_.imminent_jerk + options_.hysteresis;
   const double cautionary_clear = options_.cautionary_jerk + options_.hysteresis;
   if (excess > options_.imminent_excess) return WarningLevel::kImminent;
@@ -79,41 +79,32 @@ WarningLevel CurveWarning::level_from(double jerk, double excess) const {
   return WarningLevel::kNone;
 }
 
-const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan,
-                                            double speed, const RoadAhead& road) {
-  WarningDecision& d = decision_;
-  const WarningLevel previous = d.level == WarningLevel::kUnavailable ? WarningLevel::kNone
-                                                                      : d.level;
-  if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
-    if (first_failure_at_ < 0.0) first_failure_at_ = now;
-    if (now - first_failure_at_ >= options_.unavailable_after) {
-      return unavailable(now, "no valid preview manoeuvre for " +
-                                  std::to_string(now - first_failure_at_) + " s");
-    }
-    d.reason = "preview failed: level held";
-    return d;  // hold: a solver failure must not clear a warning
-  }
-  first_failure_at_ = -1.0;
+namespace {
 
-  d.initial_jerk = initial_jerk(plan, options_.jerk_window);
+double max_excess(const PreviewManoeuvre& plan, double horizon) {
   double excess = 0.0;
-  for (std::size_t i = 0; i < plan.size() && plan.t[i] <= options_.excess_horizon; ++i) {
+  for (std::size_t i = 0; i < plan.size() && plan.t[i] <= horizon; ++i) {
     excess = std::max(excess, plan.envelope_excess[i]);
   }
-  WarningLevel level = level_from(d.initial_jerk, excess);
-  // Escalate one step per plan, so IMMINENT is always preceded by CAUTIONARY.
-  if (rank(level) > rank(previous) + 1) level = WarningLevel::kCautionary;
-  // A shifted old plan may raise the level but never lower it.
-  if (plan.status == PlanStatus::kDegraded && rank(level) < rank(previous)) level = previous;
-  // A raised level holds for hold_time before it may drop.
-  if (rank(level) < rank(previous) && now - raised_at_ < options_.hold_time) level = previous;
-  if (rank(level) > rank(previous)) raised_at_ = now;
-  d.level = level;
+  return excess;
+}
 
+}  // namespace
+
+WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
+                                     const RoadAhead& road) const {
+  WarningDecision d;
+  if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
+    d.level = WarningLevel::kUnavailable;
+    d.reason = "no valid preview manoeuvre";
+    return d;
+  }
+  d.initial_jerk = initial_jerk(plan, options_.jerk_window);
+  const double excess = max_excess(plan, options_.excess_horizon);
+  d.level = level_from(d.initial_jerk, excess, WarningLevel::kNone);
   d.risk_index = 100.0 * std::clamp(d.initial_jerk / options_.full_risk_jerk, 0.0, 1.0);
   if (excess > options_.imminent_excess) d.risk_index = 100.0;
   d.recommended_accel = at_time(plan, plan.a_x, options_.recommendation_time);
-
   d.distance_to_curve = road.distance_to_next_curve;
   if (d.distance_to_curve < 0.0) {
     for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -125,14 +116,44 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
   }
   d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1)
                                                : -1.0;
-  if (level == WarningLevel::kNone) {
-    d.reason.clear();
-  } else if (excess > options_.imminent_excess) {
+  if (excess > options_.imminent_excess) {
     d.reason = "the preview must leave the rider's envelope";
-  } else {
+  } else if (d.level != WarningLevel::kNone) {
     d.reason = "initial preview jerk " + std::to_string(d.initial_jerk) + " m/s^3";
   }
   return d;
+}
+
+const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan,
+                                            double speed, const RoadAhead& road) {
+  const WarningLevel previous = decision_.level == WarningLevel::kUnavailable
+                                    ? WarningLevel::kNone
+                                    : decision_.level;
+  if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
+    if (first_failure_at_ < 0.0) first_failure_at_ = now;
+    if (now - first_failure_at_ >= options_.unavailable_after) {
+      return unavailable(now, "no valid preview manoeuvre for " +
+                                  std::to_string(now - first_failure_at_) + " s");
+    }
+    decision_.reason = "preview failed: level held";
+    return decision_;  // hold: a solver failure must not clear a warning
+  }
+  first_failure_at_ = -1.0;
+
+  WarningDecision d = assess(plan, speed, road);
+  WarningLevel level =
+      level_from(d.initial_jerk, max_excess(plan, options_.excess_horizon), previous);
+  // Escalate one step per plan, so IMMINENT is always preceded by CAUTIONARY.
+  if (rank(level) > rank(previous) + 1) level = WarningLevel::kCautionary;
+  // A shifted old plan may raise the level but never lower it.
+  if (plan.status == PlanStatus::kDegraded && rank(level) < rank(previous)) level = previous;
+  // A raised level holds for hold_time before it may drop.
+  if (rank(level) < rank(previous) && now - raised_at_ < options_.hold_time) level = previous;
+  if (rank(level) > rank(previous)) raised_at_ = now;
+  d.level = level;
+  if (level == WarningLevel::kNone) d.reason.clear();
+  decision_ = std::move(d);
+  return decision_;
 }
 
 const WarningDecision& CurveWarning::unavailable(double, const std::string& reason) {

@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "aras/msg/healthPubSubTypes.h"
+#include "aras/runtime/paths.hpp"
 
 namespace aras::runtime {
 
@@ -39,11 +40,7 @@ bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) ==
 
 }  // namespace
 
-std::string default_dds_profiles_file() {
-  const std::string installed = ARAS_INSTALLED_CONFIG_DIR "/dds/aras_profiles.xml";
-  if (file_exists(installed)) return installed;
-  return ARAS_SOURCE_CONFIG_DIR "/dds/aras_profiles.xml";
-}
+std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
 
 NodeOptions load_node_options(const ConfigNode& config, const std::string& component) {
   NodeOptions options;

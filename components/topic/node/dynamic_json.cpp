@@ -13,6 +13,7 @@
 namespace aras::topic {
 
 namespace types = eprosima::fastrtps::types;
+using runtime::JsonWriter;
 
 namespace {
 
@@ -131,7 +132,7 @@ types::DynamicType_ptr dynamic_type_of(const std::string& type_name) {
   return factory->build_dynamic_type(type_name, identifier, object);
 }
 
-void write_json(JsonWriter& out, types::DynamicData& sample,
+void write_json(runtime::JsonWriter& out, types::DynamicData& sample,
                 const types::DynamicType_ptr& type) {
   write_struct(out, sample, type);
 }

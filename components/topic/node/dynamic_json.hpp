@@ -7,7 +7,7 @@
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicTypePtr.h>
 
-#include "aras/topic/json_writer.hpp"
+#include "aras/runtime/json_writer.hpp"
 
 namespace aras::topic {
 
@@ -17,7 +17,7 @@ void register_bus_types();
 // The dynamic type of a registered IDL type, e.g. "aras::msg::Imu"; nullptr if unknown.
 eprosima::fastrtps::types::DynamicType_ptr dynamic_type_of(const std::string& type_name);
 
-void write_json(JsonWriter& out, eprosima::fastrtps::types::DynamicData& sample,
+void write_json(runtime::JsonWriter& out, eprosima::fastrtps::types::DynamicData& sample,
                 const eprosima::fastrtps::types::DynamicType_ptr& type);
 
 }  // namespace aras::topic

@@ -27,7 +27,7 @@
 #include "aras/runtime/bus.hpp"
 #include "aras/runtime/clock.hpp"
 #include "aras/runtime/node.hpp"
-#include "aras/topic/json_writer.hpp"
+#include "aras/runtime/json_writer.hpp"
 #include "aras/topic/rate_meter.hpp"
 #include "dynamic_json.hpp"
 
@@ -36,7 +36,7 @@ namespace {
 namespace dds = eprosima::fastdds::dds;
 namespace types = eprosima::fastrtps::types;
 using aras::runtime::monotonic_ns;
-using aras::topic::JsonWriter;
+using aras::runtime::JsonWriter;
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }

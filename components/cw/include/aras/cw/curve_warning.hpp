@@ -47,8 +47,13 @@ class CurveWarning {
  public:
   explicit CurveWarning(const WarningOptions& options);
 
-  // One plan at monotonic time `now`. `road` gives the distance to the next curve when it
-  // knows it; otherwise the plan's own curvature does.
+  // One plan on its own: its level straight from the thresholds, no history (for one-shot
+  // tools). `road` gives the distance to the next curve when it knows it; otherwise the plan's
+  // own curvature does.
+  WarningDecision assess(const PreviewManoeuvre& plan, double speed, const RoadAhead& road) const;
+
+  // One plan of a sequence at monotonic time `now`: assess() plus hysteresis, hold time,
+  // one-step escalation and holding the level through failed or degraded plans.
   const WarningDecision& update(double now, const PreviewManoeuvre& plan, double speed,
                                 const RoadAhead& road);
   // Inputs stale or invalid: UNAVAILABLE until the next update with a plan.
@@ -58,7 +63,7 @@ class CurveWarning {
   const WarningOptions& options() const { return options_; }
 
  private:
-  WarningLevel level_from(double jerk, double excess) const;
+  WarningLevel level_from(double jerk, double excess, WarningLevel current) const;
 
   WarningOptions options_;
   WarningDecision decision_;

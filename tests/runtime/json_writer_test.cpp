@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "aras/topic/json_writer.hpp"
+#include "aras/runtime/json_writer.hpp"
 
-namespace aras::topic {
+namespace aras::runtime {
 namespace {
 
 TEST(JsonWriter, CompactObjectWithNestedArray) {
@@ -60,4 +60,4 @@ TEST(JsonWriter, Indented) {
 }
 
 }  // namespace
-}  // namespace aras::topic
+}  // namespace aras::runtime

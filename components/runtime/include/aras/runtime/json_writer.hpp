@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace aras::topic {
+namespace aras::runtime {
 
 class JsonWriter {
  public:
@@ -55,4 +55,4 @@ class JsonWriter {
 // `text` as a quoted, escaped JSON string.
 std::string json_quote(std::string_view text);
 
-}  // namespace aras::topic
+}  // namespace aras::runtime

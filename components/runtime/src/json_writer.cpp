@@ -1,10 +1,10 @@
-#include "aras/topic/json_writer.hpp"
+#include "aras/runtime/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-namespace aras::topic {
+namespace aras::runtime {
 
 std::string json_quote(std::string_view text) {
   std::string out = "\"";
@@ -140,4 +140,4 @@ void JsonWriter::null() {
   out_ += "null";
 }
 
-}  // namespace aras::topic
+}  // namespace aras::runtime

@@ -1,0 +1,13 @@
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+
+# Core: OpenDRIVE parser, exact geometry, lanes, road ahead. No DDS.
+add_library(aras_road_core STATIC src/fresnel.cpp src/parser.cpp src/geometry.cpp
+                                  src/road_ahead.cpp)
+target_include_directories(aras_road_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(aras_road_core PRIVATE PkgConfig::PUGIXML)
+aras_project_warnings(aras_road_core)
+
+add_executable(aras-road tools/aras_road.cpp)
+target_link_libraries(aras-road PRIVATE aras_road_core)
+aras_project_warnings(aras-road)
+install(TARGETS aras-road RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
