@@ -26,3 +26,8 @@ target_link_libraries(cw_planner_benchmark PRIVATE aras_cw_core benchmark::bench
 target_compile_definitions(cw_planner_benchmark PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 aras_project_warnings(cw_planner_benchmark)
+
+add_test(NAME cw.aras_plan_cli
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/aras_plan_test.py
+                 $<TARGET_FILE:aras-plan> ${ARAS_SOURCE_CONFIG_DIR}/maps/approach_curve.xodr)
+set_tests_properties(cw.aras_plan_cli PROPERTIES TIMEOUT 120)

@@ -276,8 +276,12 @@ int run(int argc, char** argv) {
         std::printf("%8s %8s %8s %10s %10s %12s  %s\n", "s [m]", "u [m/s]", "to curve", "min u plan",
                     "at s [m]", "j0 [m/s^3]", "warning");
       }
-      std::printf("%8.1f %8.2f %7.1fm %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)\n",
-                  *args.s0 + travelled, state.speed, decision.distance_to_curve,
+      char to_curve[16] = "       -";
+      if (decision.distance_to_curve >= 0.0) {
+        std::snprintf(to_curve, sizeof to_curve, "%7.1fm", decision.distance_to_curve);
+      }
+      std::printf("%8.1f %8.2f %s %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)\n",
+                  *args.s0 + travelled, state.speed, to_curve,
                   plan.size() ? plan.u[static_cast<std::size_t>(lowest)] : 0.0,
                   plan.size() ? plan.s[static_cast<std::size_t>(lowest)] : 0.0, decision.initial_jerk,
                   to_string(decision.level),

@@ -1,0 +1,81 @@
+"""aras-road info / sample / ahead as scripts use them, and its bad-argument errors.
+
+usage: aras_road_test.py ARAS_ROAD ROADS_DIR
+"""
+
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+from process_harness import check  # noqa: E402
+
+
+def run(args):
+    return subprocess.run(args, capture_output=True, text=True, timeout=60,
+                          stdin=subprocess.DEVNULL)
+
+
+def rows(text):
+    lines = [line for line in text.splitlines() if not line.startswith("#")]
+    header = lines[0].split(",")
+    return header, [dict(zip(header, line.split(","))) for line in lines[1:]]
+
+
+def main(tool, roads):
+    curves = os.path.join(roads, "esmini_curves.xodr")
+    town = os.path.join(roads, "carla_Town07.xodr")
+
+    info = run([tool, "info", "--xodr", town])
+    check(info.returncode == 0, info.stderr)
+    check("roads: 234" in info.stdout and "junctions: 31" in info.stdout, info.stdout[:300])
+    check("min radius:" in info.stdout and "speed limits:" in info.stdout, "info fields")
+
+    sample = run([tool, "sample", "--xodr", curves, "--step", "100"])
+    header, data = rows(sample.stdout)
+    check(header == ["road_id", "s", "x", "y", "hdg", "kappa", "b_left", "b_right",
+                     "speed_limit"], "sample header %r" % header)
+    check([float(r["s"]) for r in data][-2:] == [1100.0, 1154.3994752564138] or
+          abs(float(data[-1]["s"]) - 1154.399475) < 1e-5, "ends at the road's end: %r" % data[-1])
+    check(float(data[0]["s"]) == 0.0 and float(data[1]["s"]) == 100.0, "s = 0, M, 2M, ...")
+    check(all(-math.pi < float(r["hdg"]) <= math.pi for r in data), "hdg wrapped")
+    check(data[0]["speed_limit"] == "nan", "no speed limit in the file: nan")
+    check(abs(float(data[2]["kappa"]) - 0.007) < 1e-9, "kappa of the first arc")
+
+    lane = run([tool, "sample", "--xodr", curves, "--step", "50", "--lane", "-1"])
+    _, lane_rows = rows(lane.stdout)
+    check(lane.returncode == 0 and float(lane_rows[0]["b_left"]) > 0 >
+          float(lane_rows[0]["b_right"]), "lane borders around its centre")
+
+    ahead = run([tool, "ahead", "--xodr", curves, "--road", "1", "--s", "0", "--length", "100",
+                 "--step", "5"])
+    check(ahead.returncode == 0, ahead.stderr)
+    header, data = rows(ahead.stdout)
+    check(header == ["distance", "road_id", "lane_id", "s", "kappa", "b_left", "b_right",
+                     "speed_limit"], "ahead header %r" % header)
+    check(len(data) == 21 and float(data[-1]["distance"]) == 100.0, "21 samples to 100 m")
+    last = ahead.stdout.strip().splitlines()[-1]
+    check(last.startswith("# next_curve_start="), "last line: %r" % last)
+    check(abs(float(last.split("=")[1]) - 65.0) < 5.1, "curve starts near 65 m: %r" % last)
+
+    junction = run([tool, "ahead", "--xodr", town, "--road", "0", "--s", "0", "--length", "300",
+                    "--step", "2"])
+    check(junction.returncode == 0, junction.stderr)
+    _, data = rows(junction.stdout)
+    check(len({r["road_id"] for r in data}) >= 2, "follows successor roads")
+
+    for bad in (["info"], ["sample", "--xodr", curves], ["sample", "--xodr", curves, "--step", "x"],
+                ["ahead", "--xodr", curves, "--road", "9", "--s", "0", "--length", "10",
+                 "--step", "1"],
+                ["ahead", "--xodr", curves, "--road", "1", "--s", "5000", "--length", "10",
+                 "--step", "1"],
+                ["frob"], ["info", "--xodr", "/nonexistent.xodr"]):
+        result = run([tool] + bad)
+        check(result.returncode == 2, "%r: exit %d" % (bad, result.returncode))
+        check(result.stderr.startswith("aras-road: "), "%r: %r" % (bad, result.stderr))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
+    print("aras-road: passed")

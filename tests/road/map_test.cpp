@@ -1,0 +1,172 @@
+// Parsing (errors, units, links), lanes (laneOffset and width polynomials) and the road ahead
+// (lane sections, successor roads, junctions on Town07).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "aras/road/geometry.hpp"
+#include "aras/road/road_ahead.hpp"
+
+namespace aras::road {
+namespace {
+
+const std::string kRoads = ARAS_TEST_ROADS_DIR;
+
+std::string road_xml(const std::string& planview_shape, const std::string& lanes,
+                     const std::string& attributes = "length=\"100\" id=\"7\" junction=\"-1\"",
+                     const std::string& extra = "") {
+  return "<?xml version=\"1.0\"?><OpenDRIVE><header revMajor=\"1\" revMinor=\"6\"/>"
+         "<road " + attributes + ">" + extra + "<planView><geometry s=\"0\" x=\"0\" y=\"0\" "
+         "hdg=\"0\" length=\"100\">" + planview_shape + "</geometry></planView><lanes>" + lanes +
+         "</lanes></road></OpenDRIVE>";
+}
+
+const std::string kOneLane =
+    "<laneSection s=\"0\"><right><lane id=\"-1\" type=\"driving\"><width sOffset=\"0\" a=\"3.5\" "
+    "b=\"0\" c=\"0\" d=\"0\"/></lane></right></laneSection>";
+
+std::string error_of(const std::string& xml) {
+  try {
+    parse_opendrive(xml, "test.xodr");
+  } catch (const MapError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Parser, MalformedInputNamesRoadAndElement) {
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "id=\"7\" junction=\"-1\"")),
+            "test.xodr: road 7: road: missing attribute 'length'");
+  EXPECT_EQ(error_of(road_xml("<clothoid/>", kOneLane)),
+            "test.xodr: road 7: planView geometry 0: geometry: unknown shape 'clothoid'");
+  EXPECT_EQ(error_of(road_xml("<arc curvature=\"nan\"/>", kOneLane)),
+            "test.xodr: road 7: planView geometry 0: arc: attribute 'curvature' = 'nan' is not a "
+            "finite number");
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"-5\" id=\"7\"")),
+            "test.xodr: road 7: road: length must be positive");
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\"",
+                              "<link><successor elementType=\"road\" elementId=\"99\" "
+                              "contactPoint=\"start\"/></link>")),
+            "test.xodr: road 7: successor road '99' does not exist");
+  EXPECT_NE(error_of("<OpenDRIVE><header/><road"), "");
+  EXPECT_EQ(error_of("<?xml version=\"1.0\"?><nothing/>"), "test.xodr: no OpenDRIVE element");
+  EXPECT_THROW(load_opendrive("/nonexistent.xodr"), MapError);
+}
+
+TEST(Parser, SpeedUnitsAndRule) {
+  const Map town = load_opendrive(kRoads + "/carla_Town07.xodr");  // comment before <?xml
+  bool mph = false;
+  for (const Road& road : town.roads) {
+    for (const RoadTypeRecord& type : road.types) {
+      if (std::abs(type.speed_max - 25 * 0.44704) < 1e-9) mph = true;
+    }
+  }
+  EXPECT_TRUE(mph) << "25 mph in m/s";
+  const Map map = parse_opendrive(
+      road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\" rule=\"LHT\"",
+               "<type s=\"0\" type=\"rural\"><speed max=\"90\" unit=\"km/h\"/></type>"
+               "<type s=\"50\" type=\"motorway\"><speed max=\"no limit\"/></type>"),
+      "t");
+  EXPECT_TRUE(map.roads[0].left_hand_traffic);
+  EXPECT_DOUBLE_EQ(speed_limit(map.roads[0], 10.0, -1), 25.0);
+  EXPECT_TRUE(std::isinf(speed_limit(map.roads[0], 60.0, -1)));
+  const Map lht = load_opendrive(kRoads + "/maliput_ParametricCubicCurveComplexRoad.xodr");
+  EXPECT_TRUE(lht.roads[0].left_hand_traffic);
+}
+
+// laneOffset t = 0.5 + 0.01 s; section 2 starts at s = 40 with widths relative to it (sOffset).
+TEST(Lanes, BordersFollowLaneOffsetAndSectionRelativeWidths) {
+  const std::string lanes =
+      "<laneOffset s=\"0\" a=\"0.5\" b=\"0.01\" c=\"0\" d=\"0\"/>"
+      "<laneSection s=\"0\"><right><lane id=\"-1\" type=\"driving\"><width sOffset=\"0\" a=\"3\" "
+      "b=\"0\" c=\"0\" d=\"0\"/></lane></right></laneSection>"
+      "<laneSection s=\"40\"><left><lane id=\"1\" type=\"driving\"><width sOffset=\"0\" a=\"3\" "
+      "b=\"0\" c=\"0\" d=\"0\"/></lane></left><right>"
+      "<lane id=\"-1\" type=\"driving\"><width sOffset=\"0\" a=\"3\" b=\"0\" c=\"0\" d=\"0\"/>"
+      "<width sOffset=\"20\" a=\"3\" b=\"0.05\" c=\"0\" d=\"0\"/></lane>"
+      "<lane id=\"-2\" type=\"shoulder\"><width sOffset=\"0\" a=\"1\" b=\"0\" c=\"0.001\" d=\"0\"/>"
+      "</lane></right></laneSection>";
+  const Map map = parse_opendrive(road_xml("<line/>", lanes), "t");
+  const Road& road = map.roads[0];
+  EXPECT_NEAR(lane_border(road, 10.0, 0).t, 0.6, 1e-12);
+  EXPECT_NEAR(lane_border(road, 10.0, -1).t, 0.6 - 3.0, 1e-12);
+  EXPECT_NEAR(lane_centre(road, 10.0, -1).t, 0.6 - 1.5, 1e-12);
+  // s = 70: 30 m into section 2, 10 m into the second width record of lane -1.
+  const double offset = 0.5 + 0.7;
+  const double w1 = 3.0 + 0.05 * 10.0;
+  const double w2 = 1.0 + 0.001 * 30.0 * 30.0;
+  EXPECT_NEAR(lane_border(road, 70.0, -1).t, offset - w1, 1e-12);
+  EXPECT_NEAR(lane_border(road, 70.0, -2).t, offset - w1 - w2, 1e-12);
+  EXPECT_NEAR(lane_border(road, 70.0, -2).dt, 0.01 - 0.05 - 0.002 * 30.0, 1e-12);
+  EXPECT_NEAR(lane_border(road, 70.0, 1).t, offset + 3.0, 1e-12);
+  EXPECT_EQ(default_lane(road, 70.0), -1) << "the outermost driving lane, not the shoulder";
+  EXPECT_THROW(lane_border(road, 10.0, 1), MapError) << "no left lane in section 1";
+}
+
+// A lane at constant offset t from an arc of radius R is an arc of radius R - t.
+TEST(Lanes, LaneCentreCurvatureOfAnOffsetArc) {
+  const Map map = parse_opendrive(road_xml("<arc curvature=\"0.02\"/>", kOneLane), "t");
+  const OffsetPose pose = offset_pose(map.roads[0], 30.0, lane_centre(map.roads[0], 30.0, -1));
+  EXPECT_NEAR(pose.pose.kappa, 1.0 / (50.0 + 1.75), 1e-12);
+  EXPECT_NEAR(pose.arc_per_s, (50.0 + 1.75) / 50.0, 1e-12);
+}
+
+TEST(RoadAhead, LengthStepAndDistanceAlongTheLaneCentre) {
+  const Map map = parse_opendrive(road_xml("<arc curvature=\"0.02\"/>", kOneLane), "t");
+  const Road& road = map.roads[0];
+  RoadAheadOptions options;
+  options.length = 50.0;
+  options.step = 2.0;
+  const RoadAhead ahead = road_ahead(map, {&road, -1, 10.0}, options);
+  ASSERT_EQ(ahead.samples.size(), 26u);
+  EXPECT_DOUBLE_EQ(ahead.samples.back().distance, 50.0);
+  // Distance along the lane centre (radius 51.75) is s scaled by 51.75 / 50.
+  EXPECT_NEAR(ahead.samples.back().s, 10.0 + 50.0 * 50.0 / 51.75, 1e-3);
+  EXPECT_NEAR(ahead.samples[3].kappa, 1.0 / 51.75, 1e-9);
+  EXPECT_NEAR(ahead.samples[3].b_left, 1.75, 1e-12);
+  EXPECT_NEAR(ahead.samples[3].b_right, -1.75, 1e-12);
+  EXPECT_DOUBLE_EQ(ahead.next_curve_start, 0.0);
+  EXPECT_TRUE(road_ahead(map, {&road, -1, 90.0}, options).dead_end);
+  EXPECT_THROW(road_ahead(map, {&road, -1, 120.0}, options), MapError);
+}
+
+// Town07: the road ahead crosses junctions onto connecting roads and on to the next road,
+// continuous in space, driven against s where a connection is entered at its end.
+TEST(RoadAhead, ChainsThroughTown07Junctions) {
+  const Map map = load_opendrive(kRoads + "/carla_Town07.xodr");
+  RoadAheadOptions options;
+  options.length = 400.0;
+  options.step = 1.0;
+  int chains_through_junctions = 0;
+  for (const Road& road : map.roads) {
+    if (road.junction != "-1" || road.successor.element != RoadLink::Element::kJunction) continue;
+    int lane = 0;
+    try {
+      lane = default_lane(road, road.length);
+    } catch (const MapError&) {
+      continue;
+    }
+    const RoadAhead ahead = road_ahead(map, {&road, lane, 0.0}, options);
+    std::set<std::string> visited;
+    bool entered_junction = false;
+    for (std::size_t i = 0; i < ahead.samples.size(); ++i) {
+      const AheadSample& s = ahead.samples[i];
+      visited.insert(s.road->id);
+      if (s.road->junction != "-1") entered_junction = true;
+      if (i > 0) {
+        const AheadSample& p = ahead.samples[i - 1];
+        // Consecutive samples 1 m apart along the lane: close in space, heading smooth (the
+        // tightest junction turns of Town07 have lane radii near 2 m).
+        EXPECT_LT(std::hypot(s.x - p.x, s.y - p.y), 1.05) << "road " << s.road->id;
+        EXPECT_LT(std::abs(wrap_angle(s.hdg - p.hdg)), 0.6) << "road " << s.road->id;  // radius >= 2 m
+      }
+    }
+    if (entered_junction && visited.size() >= 3) ++chains_through_junctions;
+  }
+  EXPECT_GE(chains_through_junctions, 10);
+}
+
+}  // namespace
+}  // namespace aras::road
