@@ -17,7 +17,8 @@ aras_project_warnings(cw_feeder)
 add_test(NAME cw.node_warns_on_the_bus
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cw_node_test.py
                  $<TARGET_FILE:aras-cw> $<TARGET_FILE:cw_feeder> $<TARGET_FILE:aras-topic>)
-set_tests_properties(cw.node_warns_on_the_bus PROPERTIES TIMEOUT 120
+# Plans in real time against a rider moving in real time: run alone.
+set_tests_properties(cw.node_warns_on_the_bus PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "ARAS_DOMAIN_ID=20")
 
 # Speed, not behaviour: built with the tests, run by hand (figures in the README).

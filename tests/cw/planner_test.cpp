@@ -17,7 +17,7 @@ using testing::SyntheticRoad;
 
 class Planner : public ::testing::Test {
  protected:
-  CwOptions options_ = testing::shipped_options();
+  CwOptions options_ = testing::untimed_options();
   PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
 
   static VehicleState cruising(double speed, double accel = 0.0) {
@@ -116,8 +116,6 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
 }
 
 TEST_F(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
-  // Solve times are the benchmark's business: here every solve may converge.
-  planner_.set_max_solve_time(5.0);
   SyntheticRoad road;
   road.curves.push_back(Curve{60.0, 60.0, 80.0, 25.0});
   road.curves.push_back(Curve{230.0, -40.0, 40.0, 20.0});

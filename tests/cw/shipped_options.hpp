@@ -13,4 +13,13 @@ inline CwOptions shipped_options(const std::string& profile = "normal") {
   return options;
 }
 
+// The same, with solve-time caps no test machine reaches: behaviour tests judge what the planner
+// decides, not how fast (the caps have their own test; the speed is the benchmark's business).
+inline CwOptions untimed_options(const std::string& profile = "normal") {
+  CwOptions options = shipped_options(profile);
+  options.planner.max_solve_time = 10.0;
+  options.planner.max_cold_solve_time = 10.0;
+  return options;
+}
+
 }  // namespace aras::cw::testing

@@ -27,7 +27,7 @@ SyntheticRoad curve_ahead() {
 
 class WarningBehaviour : public ::testing::Test {
  protected:
-  CwOptions options_ = testing::shipped_options();
+  CwOptions options_ = testing::untimed_options();
   PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
   CurveWarning warning_{options_.warning};
 };

@@ -20,7 +20,8 @@ foreach(scenario publisher_killed systemd_notify_and_sigterm bad_config_exits_be
   add_test(NAME runtime.${scenario}
            COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/node_process_test.py
                    $<TARGET_FILE:bus_probe> ${scenario})
-  set_tests_properties(runtime.${scenario} PROPERTIES TIMEOUT 60
+  # Real-time behaviour: run alone, not beside a CPU-bound unit test.
+  set_tests_properties(runtime.${scenario} PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE
                        ENVIRONMENT "ARAS_DOMAIN_ID=${domain}")
   math(EXPR domain "${domain} + 1")
 endforeach()
