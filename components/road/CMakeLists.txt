@@ -1,10 +1,12 @@
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 
-# Core: OpenDRIVE parser, exact geometry, lanes, road ahead. No DDS.
+# Core: OpenDRIVE parser, exact geometry, lanes, road ahead, map matching, GNSS projection.
+# No DDS.
 add_library(aras_road_core STATIC src/fresnel.cpp src/parser.cpp src/geometry.cpp
-                                  src/road_ahead.cpp)
+                                  src/road_ahead.cpp src/map_matcher.cpp src/geo_projection.cpp)
 target_include_directories(aras_road_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aras_road_core PRIVATE PkgConfig::PUGIXML)
+target_link_libraries(aras_road_core PRIVATE PkgConfig::PUGIXML PkgConfig::PROJ)
 aras_project_warnings(aras_road_core)
 
 add_executable(aras-road tools/aras_road.cpp)

@@ -1,4 +1,4 @@
-add_executable(road_unit_tests geometry_test.cpp map_test.cpp)
+add_executable(road_unit_tests geometry_test.cpp map_test.cpp matching_test.cpp)
 target_link_libraries(road_unit_tests PRIVATE aras_road_core GTest::gtest_main)
 target_compile_definitions(road_unit_tests PRIVATE
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
