@@ -13,3 +13,9 @@ add_executable(aras-road tools/aras_road.cpp)
 target_link_libraries(aras-road PRIVATE aras_road_core)
 aras_project_warnings(aras-road)
 install(TARGETS aras-road RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The node: map matching and road ahead on the bus.
+add_executable(aras-road-node node/main.cpp)
+target_link_libraries(aras-road-node PRIVATE aras_road_core aras_runtime)
+aras_project_warnings(aras-road-node)
+install(TARGETS aras-road-node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

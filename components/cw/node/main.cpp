@@ -155,6 +155,11 @@ int run(int argc, char** argv) {
       });
 
   aras::cw::RoadAhead road_ahead;
+  // The plan's s axis: distance ridden since start (speed integrated over state stamps). The
+  // road's own s restarts on every road and runs backwards on lanes driven against it, so it
+  // cannot carry the warm start from one plan to the next.
+  double ridden = 0.0;
+  std::uint64_t ridden_stamp = 0;
   aras::msg::PreviewManoeuvre preview;
   aras::msg::Warning warning_sample;
   node.every(period, [&] {
@@ -180,6 +185,12 @@ int run(int argc, char** argv) {
       return;
     }
 
+    const std::uint64_t stamp = state.header().stamp_ns();
+    if (ridden_stamp != 0 && stamp > ridden_stamp) {
+      ridden += state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - ridden_stamp));
+    }
+    ridden_stamp = stamp;
+    road_ahead.s = ridden;
     const auto& plan = planner.plan(to_core(state, road), road_ahead);
     to_idl(plan, preview);
     preview.state_stamp_ns(state.header().stamp_ns());

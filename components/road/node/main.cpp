@@ -1,0 +1,152 @@
+// aras-road-node: the digital road on the bus. Subscribes aras/state/vehicle (map-frame pose),
+// matches it to the configured OpenDRIVE map and publishes aras/road/ahead at the configured
+// rate; valid = false (and health DEGRADED) while the state is stale or the vehicle is off the map.
+//   aras-road-node [--config FILE]   (default: config/road/road.yaml)
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "aras/msg/roadPubSubTypes.h"
+#include "aras/msg/statePubSubTypes.h"
+#include "aras/road/map.hpp"
+#include "aras/road/map_matcher.hpp"
+#include "aras/road/road_ahead.hpp"
+#include "aras/runtime/node.hpp"
+#include "aras/runtime/paths.hpp"
+
+namespace {
+
+using aras::runtime::ConfigError;
+using aras::runtime::ConfigNode;
+using aras::runtime::HealthState;
+
+struct RoadNodeOptions {
+  std::string map_file;
+  double rate = 10.0;  // [Hz]
+  aras::road::RoadAheadOptions ahead;
+  aras::road::MatchOptions matching;
+};
+
+RoadNodeOptions load_options(const ConfigNode& config, const std::string& config_file) {
+  RoadNodeOptions o;
+  o.map_file = config.text("map");
+  if (!o.map_file.empty() && o.map_file[0] != '/') {
+    o.map_file = config_file.substr(0, config_file.find_last_of('/') + 1) + o.map_file;
+  }
+  o.rate = config.number("rate", 1.0, 100.0);
+  const ConfigNode ahead = config.child("ahead");
+  o.ahead.length = ahead.number("length", 50.0, 5000.0);
+  o.ahead.step = ahead.number("step", 0.1, 50.0);
+  o.ahead.curve_curvature = ahead.number("curve_curvature", 1e-5, 1.0);
+  const ConfigNode m = config.child("matching");
+  o.matching.max_off_lane = m.number("max_off_lane", 0.0, 20.0);
+  o.matching.max_heading_error = m.number("max_heading_error", 0.05, 3.2);
+  o.matching.search_radius = m.number("search_radius", 1.0, 500.0);
+  o.matching.switch_margin = m.number("switch_margin", 0.0, 100.0);
+  o.matching.switch_after = static_cast<int>(m.integer("switch_after", 1, 100));
+  o.matching.retain_distance = m.number("retain_distance", 0.0, 100.0);
+  o.matching.lane_hysteresis = m.number("lane_hysteresis", 0.0, 10.0);
+  return o;
+}
+
+// Speed limits on the bus are finite: 0 where none is set or there is none.
+double bus_speed_limit(double limit) { return std::isfinite(limit) ? limit : 0.0; }
+
+int run(int argc, char** argv) {
+  std::string config_file = aras::runtime::config_dir() + "/road/road.yaml";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--config" && i + 1 < argc) {
+      config_file = argv[++i];
+    } else {
+      std::fprintf(stderr, "aras-road-node: unknown argument '%s'\nusage: aras-road-node [--config FILE]\n",
+                   arg.c_str());
+      return 2;
+    }
+  }
+  const ConfigNode config = ConfigNode::load_file(config_file);
+  const RoadNodeOptions options = load_options(config, config_file);
+  const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "road");
+  config.finish();
+  const aras::road::Map map = aras::road::load_opendrive(options.map_file);
+  aras::road::MapMatcher matcher(map, options.matching);
+
+  aras::runtime::Node node(node_options);
+  auto& writer = node.advertise<aras::msg::RoadAheadPubSubType>("aras/road/ahead");
+  aras::msg::VehicleState state;
+  bool have_state = false;
+  auto& state_input = node.subscribe<aras::msg::VehicleStatePubSubType>(
+      "aras/state/vehicle", [&](const aras::msg::VehicleState& sample) {
+        state = sample;
+        have_state = true;
+      });
+
+  aras::msg::RoadAhead out;
+  std::vector<double> kappa, b_left, b_right, limits;
+  node.every(1.0 / options.rate, [&] {
+    out.header().stamp_ns(0);
+    out.sample_spacing(options.ahead.step);
+    std::string why;
+    aras::road::MapMatch match;
+    if (!have_state || !state_input.fresh()) {
+      why = "aras/state/vehicle: " + state_input.status().reason;
+    } else if (!state.valid()) {
+      why = "aras/state/vehicle: fusion reports an invalid state";
+    } else {
+      match = matcher.match(state.x(), state.y(), state.yaw());
+      if (!match.valid) why = "off the map";
+    }
+    if (!why.empty()) {
+      out.valid(false);
+      out.road_id(match.road ? match.road->id : "");
+      out.kappa().clear();
+      out.b_left().clear();
+      out.b_right().clear();
+      out.speed_limit().clear();
+      out.distance_to_next_curve(-1.0);
+      writer.publish(out);
+      node.set_health(HealthState::kDegraded, why);
+      return;
+    }
+    const aras::road::RoadAhead ahead =
+        aras::road::road_ahead(map, {match.road, match.lane, match.s}, options.ahead);
+    kappa.clear(), b_left.clear(), b_right.clear(), limits.clear();
+    for (const auto& sample : ahead.samples) {
+      kappa.push_back(sample.kappa);
+      b_left.push_back(sample.b_left);
+      b_right.push_back(sample.b_right);
+      limits.push_back(bus_speed_limit(sample.speed_limit));
+    }
+    out.valid(true);
+    out.road_id(match.road->id);
+    out.lane_id(match.lane);
+    out.s(match.s);
+    out.n(match.n);
+    out.alpha(match.alpha);
+    out.kappa(kappa);
+    out.b_left(b_left);
+    out.b_right(b_right);
+    out.speed_limit(limits);
+    out.distance_to_next_curve(ahead.next_curve_start);
+    writer.publish(out);
+    node.set_health(HealthState::kOk, ahead.dead_end ? "road ahead ends within the horizon" : "");
+  });
+  return node.spin();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
+    return 2;
+  } catch (const aras::road::MapError& e) {
+    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
+    return 1;
+  }
+}
