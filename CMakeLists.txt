@@ -21,6 +21,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET GLOBAL pugixml)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET GLOBAL proj)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 # Where installed and build-tree binaries find config/ (DDS profiles, YAML) by default.

@@ -1,5 +1,3 @@
-pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
-pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 
 # Core: OpenDRIVE parser, exact geometry, lanes, road ahead, map matching, GNSS projection.
 # No DDS.

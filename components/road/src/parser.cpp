@@ -1,6 +1,7 @@
 // OpenDRIVE XML to Map (pugixml). Every required attribute is checked and every number must be
 // finite, so that malformed files fail here with the road and element named, never later.
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +14,9 @@
 namespace aras::road {
 
 namespace {
+
+constexpr double kMaxLength = 1e6;       // longest plausible road or geometry [m]
+constexpr double kMaxCoordinate = 1e8;   // farthest plausible map coordinate [m]
 
 // Where we are in the file, for messages: "file: road 12: planView geometry 3".
 struct Context {
@@ -116,6 +120,10 @@ Geometry geometry(const Context& ctx, const pugi::xml_node& node) {
   g.hdg = number(ctx, node, "hdg");
   g.length = number(ctx, node, "length");
   if (g.length < 0.0) ctx.fail("geometry: negative length");
+  if (g.length > kMaxLength || std::abs(g.s) > kMaxLength || std::abs(g.x) > kMaxCoordinate ||
+      std::abs(g.y) > kMaxCoordinate) {
+    ctx.fail("geometry: implausible s, length or position");
+  }
   const pugi::xml_node shape = node.first_child();
   if (!shape) ctx.fail("geometry: no shape element");
   const std::string kind = shape.name();
@@ -182,6 +190,8 @@ Road road(const Context& file, const pugi::xml_node& node) {
   r.name = node.attribute("name").as_string();
   r.length = number(ctx, node, "length");
   if (r.length <= 0.0) ctx.fail("road: length must be positive");
+  // Beyond this, steps along s no longer change s in double precision.
+  if (r.length > kMaxLength) ctx.fail("road: implausible length " + std::to_string(r.length));
   r.junction = node.attribute("junction").as_string("-1");
   const std::string rule = node.attribute("rule").as_string("RHT");
   if (rule != "RHT" && rule != "LHT") ctx.fail("road: unknown rule '" + rule + "'");

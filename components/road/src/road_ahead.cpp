@@ -172,8 +172,13 @@ RoadAhead road_ahead(const Map& map, const LanePosition& start, const RoadAheadO
         offset_pose(*w.road, w.s + 0.5 * h * w.direction, lane_centre(*w.road, w.s + 0.5 * h * w.direction, w.lane))
             .arc_per_s;
     if (distance + rate * h > next_target) h = (next_target - distance) / rate;
+    const double before = w.s;
     w.s += h * w.direction;
     distance += rate * h;
+    if (w.s == before && distance < next_target - 1e-9) {  // no progress left in double precision
+      result.dead_end = true;
+      break;
+    }
     if (std::abs(w.s - limit) < 1e-9 && std::abs(limit - end) > 1e-9) {
       const std::size_t next_section = w.direction > 0 ? section + 1 : section - 1;
       if (!cross_section(w, section, next_section)) {
