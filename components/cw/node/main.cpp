@@ -111,17 +111,7 @@ void to_idl(const aras::cw::WarningDecision& decision, aras::msg::Warning& out) 
 }
 
 int run(int argc, char** argv) {
-  std::string config_file = aras::runtime::config_dir() + "/cw/cw.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--config" && i + 1 < argc) {
-      config_file = argv[++i];
-    } else {
-      std::fprintf(stderr, "aras-cw: unknown argument '%s'\nusage: aras-cw [--config FILE]\n",
-                   arg.c_str());
-      return 2;
-    }
-  }
+  const std::string config_file = aras::runtime::node_config_file(argc, argv, "cw/cw.yaml");
   const ConfigNode config = ConfigNode::load_file(config_file);
   const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
   const aras::cw::CwOptions options = aras::cw::load_cw_options(config, dir + "profiles");

@@ -53,17 +53,7 @@ RoadNodeOptions load_options(const ConfigNode& config, const std::string& config
 double bus_speed_limit(double limit) { return std::isfinite(limit) ? limit : 0.0; }
 
 int run(int argc, char** argv) {
-  std::string config_file = aras::runtime::config_dir() + "/road/road.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--config" && i + 1 < argc) {
-      config_file = argv[++i];
-    } else {
-      std::fprintf(stderr, "aras-road-node: unknown argument '%s'\nusage: aras-road-node [--config FILE]\n",
-                   arg.c_str());
-      return 2;
-    }
-  }
+  const std::string config_file = aras::runtime::node_config_file(argc, argv, "road/road.yaml");
   const ConfigNode config = ConfigNode::load_file(config_file);
   const RoadNodeOptions options = load_options(config, config_file);
   const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "road");
