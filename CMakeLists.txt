@@ -34,6 +34,7 @@ find_package(GTest REQUIRED)
 aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 
 add_subdirectory(components)
+add_subdirectory(gateway)
 add_subdirectory(tests)
 
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/aras)
