@@ -5,3 +5,38 @@ target_compile_definitions(gateway_unit_tests PRIVATE
   ARAS_TEST_GATEWAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 aras_project_warnings(gateway_unit_tests)
 gtest_discover_tests(gateway_unit_tests)
+
+# Independent implementations as separate processes: canmatrix encodes, python-can sends over
+# udp_multicast; the gateway decodes.
+add_test(NAME gateway.cross_check_canmatrix_and_python_can
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cross_check_test.py
+                 $<TARGET_FILE:aras-gateway> ${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc)
+set_tests_properties(gateway.cross_check_canmatrix_and_python_can PROPERTIES TIMEOUT 120
+                     RUN_SERIAL TRUE)
+
+# SocketCAN: the vehicle path. Where the kernel has no CAN support the backend must say so in
+# one line; the test then skips with that reason (ctest reports it as skipped).
+add_test(NAME gateway.socketcan_backend
+         COMMAND sh -c "out=$('$<TARGET_FILE:aras-gateway>' --decode --dbc '${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc' --can socketcan:vcan0 --timeout 1 2>&1); code=$?; echo \"$out\"; case \"$out\" in *EAFNOSUPPORT*) echo 'SKIP: no SocketCAN in this kernel'; exit 77;; esac; case \"$out\" in *'no such CAN interface'*) echo 'SKIP: no vcan0 interface'; exit 77;; esac; [ $code -eq 1 ]")
+set_tests_properties(gateway.socketcan_backend PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
+
+if(CLANGXX_14)
+  set(gateway_dir ${CMAKE_SOURCE_DIR}/gateway)
+  set(can_fuzz_sources ${gateway_dir}/src/dbc.cpp ${gateway_dir}/src/signal_codec.cpp
+                       ${gateway_dir}/src/e2e.cpp ${gateway_dir}/src/candump.cpp
+                       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can_decoder.cpp)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder
+    COMMAND ${CLANGXX_14} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
+            -fno-sanitize-recover=undefined -I${gateway_dir}/include
+            -DARAS_CAN_DBC="${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc" ${can_fuzz_sources}
+            -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder
+    DEPENDS ${can_fuzz_sources}
+    COMMENT "clang++-14: libFuzzer target for the CAN decoder"
+    VERBATIM)
+  add_custom_target(fuzz_can_decoder_target ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder)
+  set(can_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_corpus)
+  add_test(NAME gateway.fuzz_can_decoder
+           COMMAND sh -c "mkdir -p '${can_corpus}' && printf '(1.0) can0 100#FDBC93238CB40093\\n(2.0) can0 18FF00E5##1AABB\\n' > '${can_corpus}/seed.log' && cp '${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc' '${can_corpus}/' && '${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder' -max_total_time=45 -max_len=8192 -timeout=10 -seed=1 '${can_corpus}'")
+  set_tests_properties(gateway.fuzz_can_decoder PROPERTIES TIMEOUT 180)
+endif()

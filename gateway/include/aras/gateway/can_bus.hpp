@@ -1,0 +1,49 @@
+// One interface for every CAN backend, chosen by a URL:
+//   socketcan:IFNAME                 Linux SocketCAN (CAN_RAW, kernel filters, SO_TIMESTAMP)
+//   udp-multicast://GROUP:PORT       python-can's udp_multicast wire format (msgpack per frame);
+//                                    udp-multicast:// alone is 239.74.163.2:43113
+//   candump:FILE                     replay of a can-utils candump log (read only)
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "aras/gateway/can_frame.hpp"
+
+namespace aras::gateway {
+
+// A backend that cannot be opened or used: one line naming the URL and the cause.
+class CanBusError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CanBusOptions {
+  std::vector<std::uint32_t> receive_ids;  // kernel filter (socketcan); empty = everything
+  bool replay_realtime = true;             // candump: keep the recorded pace, else flat out
+  std::string multicast_interface = "127.0.0.1";  // udp-multicast: interface to send on
+};
+
+class CanBus {
+ public:
+  virtual ~CanBus() = default;
+  // Waits up to timeout_ms for a frame; false on timeout. `end_of_input()` tells a finished
+  // replay from a quiet bus.
+  virtual bool receive(CanFrame& frame, int timeout_ms) = 0;
+  // False if the frame could not be sent (with the reason in last_error()).
+  virtual bool send(const CanFrame& frame) = 0;
+  virtual bool end_of_input() const { return false; }
+  // Frames the backend itself rejected as malformed (bad datagrams, bad log lines).
+  virtual std::uint64_t malformed() const { return 0; }
+  const std::string& last_error() const { return last_error_; }
+
+ protected:
+  std::string last_error_;
+};
+
+std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions& options);
+
+}  // namespace aras::gateway

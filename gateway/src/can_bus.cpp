@@ -1,0 +1,380 @@
+#include "aras/gateway/can_bus.hpp"
+
+#include <arpa/inet.h>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <linux/can.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <thread>
+#include <unistd.h>
+
+#include <msgpack.hpp>
+
+#include "aras/gateway/candump.hpp"
+
+namespace aras::gateway {
+
+namespace {
+
+bool wait_readable(int fd, int timeout_ms) {
+  pollfd p{fd, POLLIN, 0};
+  return poll(&p, 1, timeout_ms) > 0 && (p.revents & POLLIN);
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// ---------------------------------------------------------------------------------------------
+class CandumpBus final : public CanBus {
+ public:
+  CandumpBus(const std::string& path, bool realtime) : in_(path), path_(path), realtime_(realtime) {
+    if (!in_) throw CanBusError("candump:" + path + ": cannot open the log");
+  }
+  bool receive(CanFrame& frame, int) override {
+    std::string line, error;
+    while (std::getline(in_, line)) {
+      ++line_number_;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (!parse_candump_line(line, frame, error)) {
+        ++malformed_;
+        last_error_ = path_ + ":" + std::to_string(line_number_) + ": " + error;
+        continue;
+      }
+      pace(frame.timestamp);
+      return true;
+    }
+    done_ = true;
+    return false;
+  }
+  bool send(const CanFrame&) override {
+    last_error_ = "candump:" + path_ + " is a replay: it cannot send";
+    return false;
+  }
+  bool end_of_input() const override { return done_; }
+  std::uint64_t malformed() const override { return malformed_; }
+
+ private:
+  // Sleeps so that frames come out at the pace they were recorded.
+  void pace(double stamp) {
+    if (!realtime_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (first_) {
+      first_ = false;
+      start_wall_ = now;
+      start_stamp_ = stamp;
+      return;
+    }
+    const auto due = start_wall_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(stamp - start_stamp_));
+    if (due > now) std::this_thread::sleep_until(due);
+  }
+
+  std::ifstream in_;
+  std::string path_;
+  bool realtime_;
+  bool done_ = false;
+  bool first_ = true;
+  std::uint64_t malformed_ = 0;
+  std::uint64_t line_number_ = 0;
+  std::chrono::steady_clock::time_point start_wall_;
+  double start_stamp_ = 0.0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// python-can udp_multicast: one msgpack map per datagram with the keys timestamp,
+// arbitration_id, is_extended_id, is_remote_frame, is_error_frame, channel, dlc, data, is_fd,
+// bitrate_switch, error_state_indicator.
+class UdpMulticastBus final : public CanBus {
+ public:
+  UdpMulticastBus(const std::string& url, const std::string& group, int port,
+                  const std::string& interface)
+      : url_(url) {
+    fd_ = socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd_ < 0) throw CanBusError(url + ": socket: " + std::strerror(errno));
+    const int yes = 1;
+    const unsigned char ttl = 1, loop = 1;
+    in_addr group_address{}, interface_address{};
+    if (inet_pton(AF_INET, group.c_str(), &group_address) != 1 ||
+        (ntohl(group_address.s_addr) >> 28) != 0xE) {
+      fail("'" + group + "' is not an IPv4 multicast group");
+    }
+    if (inet_pton(AF_INET, interface.c_str(), &interface_address) != 1) {
+      fail("'" + interface + "' is not an IPv4 interface address");
+    }
+    sockaddr_in bind_address{};
+    bind_address.sin_family = AF_INET;
+    bind_address.sin_port = htons(static_cast<std::uint16_t>(port));
+    bind_address.sin_addr.s_addr = htonl(INADDR_ANY);
+    ip_mreq membership{};
+    membership.imr_multiaddr = group_address;
+    membership.imr_interface = interface_address;
+    if (setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes) < 0 ||
+        setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) < 0 ||
+        setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) < 0 ||
+        setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &interface_address, sizeof interface_address) < 0 ||
+        bind(fd_, reinterpret_cast<sockaddr*>(&bind_address), sizeof bind_address) < 0 ||
+        setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &membership, sizeof membership) < 0) {
+      fail(std::strerror(errno));
+    }
+    destination_.sin_family = AF_INET;
+    destination_.sin_port = htons(static_cast<std::uint16_t>(port));
+    destination_.sin_addr = group_address;
+  }
+  ~UdpMulticastBus() override {
+    if (fd_ >= 0) close(fd_);
+  }
+
+  bool receive(CanFrame& frame, int timeout_ms) override {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (true) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            deadline - std::chrono::steady_clock::now())
+                            .count();
+      if (!wait_readable(fd_, static_cast<int>(std::max<long long>(left, 0)))) return false;
+      char buffer[4096];
+      const ssize_t size = recv(fd_, buffer, sizeof buffer, 0);
+      if (size <= 0) return false;
+      if (unpack(buffer, static_cast<std::size_t>(size), frame)) return true;
+      ++malformed_;
+    }
+  }
+
+  bool send(const CanFrame& frame) override {
+    msgpack::sbuffer buffer;
+    msgpack::packer<msgpack::sbuffer> p(buffer);
+    p.pack_map(11);
+    p.pack(std::string("timestamp"));
+    p.pack(frame.timestamp > 0.0 ? frame.timestamp : now_seconds());
+    p.pack(std::string("arbitration_id"));
+    p.pack(frame.id);
+    p.pack(std::string("is_extended_id"));
+    p.pack(frame.extended);
+    p.pack(std::string("is_remote_frame"));
+    p.pack(frame.rtr);
+    p.pack(std::string("is_error_frame"));
+    p.pack(frame.error);
+    p.pack(std::string("channel"));
+    if (frame.channel.empty()) {
+      p.pack_nil();
+    } else {
+      p.pack(frame.channel);
+    }
+    p.pack(std::string("dlc"));
+    p.pack(static_cast<unsigned>(frame.length));
+    p.pack(std::string("data"));
+    p.pack_bin(frame.rtr ? 0 : frame.length);
+    p.pack_bin_body(reinterpret_cast<const char*>(frame.data.data()), frame.rtr ? 0 : frame.length);
+    p.pack(std::string("is_fd"));
+    p.pack(frame.fd);
+    p.pack(std::string("bitrate_switch"));
+    p.pack(frame.brs);
+    p.pack(std::string("error_state_indicator"));
+    p.pack(frame.esi);
+    const ssize_t sent = sendto(fd_, buffer.data(), buffer.size(), 0,
+                                reinterpret_cast<const sockaddr*>(&destination_), sizeof destination_);
+    if (sent != static_cast<ssize_t>(buffer.size())) {
+      last_error_ = url_ + ": send: " + std::strerror(errno);
+      return false;
+    }
+    return true;
+  }
+  std::uint64_t malformed() const override { return malformed_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) {
+    close(fd_);
+    fd_ = -1;
+    throw CanBusError(url_ + ": " + why);
+  }
+
+  // Any malformed datagram is rejected, never trusted.
+  static bool unpack(const char* data, std::size_t size, CanFrame& frame) {
+    try {
+      const msgpack::object_handle handle = msgpack::unpack(data, size);
+      const msgpack::object& root = handle.get();
+      if (root.type != msgpack::type::MAP) return false;
+      frame = CanFrame{};
+      bool has_id = false, has_data = false;
+      for (std::uint32_t i = 0; i < root.via.map.size; ++i) {
+        const msgpack::object_kv& kv = root.via.map.ptr[i];
+        if (kv.key.type != msgpack::type::STR) return false;
+        const std::string key = kv.key.as<std::string>();
+        const msgpack::object& v = kv.val;
+        if (key == "timestamp") {
+          frame.timestamp = v.as<double>();
+        } else if (key == "arbitration_id") {
+          frame.id = v.as<std::uint32_t>();
+          has_id = true;
+        } else if (key == "is_extended_id") {
+          frame.extended = v.as<bool>();
+        } else if (key == "is_remote_frame") {
+          frame.rtr = v.as<bool>();
+        } else if (key == "is_error_frame") {
+          frame.error = v.as<bool>();
+        } else if (key == "channel") {
+          if (v.type == msgpack::type::STR) frame.channel = v.as<std::string>();
+          else if (v.type == msgpack::type::POSITIVE_INTEGER) frame.channel = std::to_string(v.as<std::uint64_t>());
+        } else if (key == "dlc") {
+          const auto dlc = v.as<unsigned>();
+          if (dlc > 64) return false;
+          frame.length = static_cast<std::uint8_t>(dlc);
+        } else if (key == "data") {
+          if (v.type != msgpack::type::BIN || v.via.bin.size > 64) return false;
+          std::memcpy(frame.data.data(), v.via.bin.ptr, v.via.bin.size);
+          frame.length = static_cast<std::uint8_t>(v.via.bin.size);
+          has_data = true;
+        } else if (key == "is_fd") {
+          frame.fd = v.as<bool>();
+        } else if (key == "bitrate_switch") {
+          frame.brs = v.as<bool>();
+        } else if (key == "error_state_indicator") {
+          frame.esi = v.as<bool>();
+        }
+      }
+      if (!has_id || (!has_data && !frame.rtr)) return false;
+      if (frame.id > (frame.extended ? 0x1FFFFFFFu : 0x7FFu)) return false;
+      if (!frame.fd && frame.length > 8) return false;
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  std::string url_;
+  int fd_ = -1;
+  sockaddr_in destination_{};
+  std::uint64_t malformed_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+class SocketCanBus final : public CanBus {
+ public:
+  SocketCanBus(const std::string& interface, const CanBusOptions& options) : url_("socketcan:" + interface) {
+    fd_ = socket(PF_CAN, SOCK_RAW, CAN_RAW);
+    if (fd_ < 0) {
+      if (errno == EAFNOSUPPORT) {
+        throw CanBusError(url_ + ": this kernel has no SocketCAN support (socket(PF_CAN) failed "
+                                 "with EAFNOSUPPORT; CONFIG_CAN is not enabled)");
+      }
+      throw CanBusError(url_ + ": socket: " + std::strerror(errno));
+    }
+    ifreq request{};
+    std::strncpy(request.ifr_name, interface.c_str(), IFNAMSIZ - 1);
+    if (ioctl(fd_, SIOCGIFINDEX, &request) < 0) fail("no such CAN interface");
+    if (!options.receive_ids.empty()) {
+      std::vector<can_filter> filters;
+      for (const std::uint32_t id : options.receive_ids) {
+        filters.push_back({id, id > 0x7FF ? (CAN_EFF_FLAG | CAN_EFF_MASK) : (CAN_EFF_FLAG | CAN_SFF_MASK)});
+      }
+      if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
+                     static_cast<socklen_t>(filters.size() * sizeof(can_filter))) < 0) {
+        fail(std::string("CAN_RAW_FILTER: ") + std::strerror(errno));
+      }
+    }
+    const can_err_mask_t errors = CAN_ERR_MASK;
+    const int yes = 1;
+    setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &errors, sizeof errors);
+    setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &yes, sizeof yes);
+    sockaddr_can address{};
+    address.can_family = AF_CAN;
+    address.can_ifindex = request.ifr_ifindex;
+    if (bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) < 0) {
+      fail(std::string("bind: ") + std::strerror(errno));
+    }
+  }
+  ~SocketCanBus() override {
+    if (fd_ >= 0) close(fd_);
+  }
+
+  bool receive(CanFrame& frame, int timeout_ms) override {
+    if (!wait_readable(fd_, timeout_ms)) return false;
+    can_frame raw{};
+    iovec io{&raw, sizeof raw};
+    char control[CMSG_SPACE(sizeof(timeval))];
+    msghdr message{};
+    message.msg_iov = &io;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof control;
+    if (recvmsg(fd_, &message, 0) < static_cast<ssize_t>(sizeof raw)) return false;
+    frame = CanFrame{};
+    frame.timestamp = now_seconds();
+    for (cmsghdr* c = CMSG_FIRSTHDR(&message); c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+        timeval stamp{};
+        std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
+        frame.timestamp = static_cast<double>(stamp.tv_sec) + stamp.tv_usec * 1e-6;
+      }
+    }
+    frame.extended = raw.can_id & CAN_EFF_FLAG;
+    frame.rtr = raw.can_id & CAN_RTR_FLAG;
+    frame.error = raw.can_id & CAN_ERR_FLAG;
+    frame.id = raw.can_id & (frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+    frame.length = std::min<std::uint8_t>(raw.can_dlc, 8);
+    std::memcpy(frame.data.data(), raw.data, frame.length);
+    return true;
+  }
+
+  bool send(const CanFrame& frame) override {
+    can_frame raw{};
+    raw.can_id = frame.id | (frame.extended ? CAN_EFF_FLAG : 0u) | (frame.rtr ? CAN_RTR_FLAG : 0u);
+    raw.can_dlc = std::min<std::uint8_t>(frame.length, 8);
+    std::memcpy(raw.data, frame.data.data(), raw.can_dlc);
+    if (write(fd_, &raw, sizeof raw) != static_cast<ssize_t>(sizeof raw)) {
+      last_error_ = url_ + ": write: " + std::strerror(errno);
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) {
+    close(fd_);
+    fd_ = -1;
+    throw CanBusError(url_ + ": " + why);
+  }
+  std::string url_;
+  int fd_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions& options) {
+  if (url.rfind("socketcan:", 0) == 0) {
+    const std::string interface = url.substr(10);
+    if (interface.empty() || interface.size() >= IFNAMSIZ) throw CanBusError(url + ": bad interface name");
+    return std::make_unique<SocketCanBus>(interface, options);
+  }
+  if (url.rfind("candump:", 0) == 0) {
+    return std::make_unique<CandumpBus>(url.substr(8), options.replay_realtime);
+  }
+  const std::string udp = "udp-multicast://";
+  if (url.rfind(udp, 0) == 0) {
+    std::string rest = url.substr(udp.size());
+    std::string group = "239.74.163.2";
+    int port = 43113;
+    if (!rest.empty()) {
+      const std::size_t colon = rest.rfind(':');
+      group = rest.substr(0, colon);
+      if (colon != std::string::npos) {
+        char* end = nullptr;
+        const long value = std::strtol(rest.c_str() + colon + 1, &end, 10);
+        if (*end != '\0' || value <= 0 || value > 65535) throw CanBusError(url + ": bad port");
+        port = static_cast<int>(value);
+      }
+    }
+    return std::make_unique<UdpMulticastBus>(url, group, port, options.multicast_interface);
+  }
+  throw CanBusError("'" + url + "' is not a CAN URL (socketcan:IFNAME, udp-multicast://GROUP:PORT, "
+                    "candump:FILE)");
+}
+
+}  // namespace aras::gateway
