@@ -1,4 +1,4 @@
-add_executable(gateway_unit_tests dbc_codec_test.cpp)
+add_executable(gateway_unit_tests dbc_codec_test.cpp mapping_test.cpp)
 target_link_libraries(gateway_unit_tests PRIVATE aras_gateway_core GTest::gtest_main)
 target_compile_definitions(gateway_unit_tests PRIVATE
   ARAS_CAN_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/can"
@@ -40,3 +40,11 @@ if(CLANGXX_14)
            COMMAND sh -c "mkdir -p '${can_corpus}' && printf '(1.0) can0 100#FDBC93238CB40093\\n(2.0) can0 18FF00E5##1AABB\\n' > '${can_corpus}/seed.log' && cp '${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc' '${can_corpus}/' && '${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder' -max_total_time=45 -max_len=8192 -timeout=10 -seed=1 '${can_corpus}'")
   set_tests_properties(gateway.fuzz_can_decoder PROPERTIES TIMEOUT 180)
 endif()
+
+# The node between python-can and DDS, both ways, with the cw node as a real warning source.
+add_test(NAME gateway.node_between_python_can_and_dds
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gateway_node_test.py
+                 $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-topic> $<TARGET_FILE:aras-cw>
+                 ${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc)
+set_tests_properties(gateway.node_between_python_can_and_dds PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+                     ENVIRONMENT "ARAS_DOMAIN_ID=23")

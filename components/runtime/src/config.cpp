@@ -54,6 +54,14 @@ std::string ConfigNode::where(const std::string& key) const {
 
 bool ConfigNode::has(const std::string& key) const { return node_[key].IsDefined(); }
 
+bool ConfigNode::is_map(const std::string& key) const { return node_[key].IsMap(); }
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> out;
+  for (const auto& entry : node_) out.push_back(entry.first.Scalar());
+  return out;
+}
+
 ConfigNode ConfigNode::child(const std::string& key) const {
   YAML::Node value = node_[key];
   if (!value.IsDefined()) throw ConfigError(where(key) + ": missing section");

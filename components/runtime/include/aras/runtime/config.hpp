@@ -29,6 +29,10 @@ class ConfigNode {
   static ConfigNode from_string(const std::string& text, const std::string& origin);
 
   bool has(const std::string& key) const;
+  // `key` holds a nested mapping (rather than a single value).
+  bool is_map(const std::string& key) const;
+  // This mapping's keys in file order (for sections whose keys are names, e.g. topics).
+  std::vector<std::string> keys() const;
   // A nested mapping; required unless has(key) was checked.
   ConfigNode child(const std::string& key) const;
 

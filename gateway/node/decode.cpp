@@ -1,5 +1,5 @@
 // aras-gateway --decode: CAN frames decoded by the DBC, one JSON object per frame, without DDS
-// (for bench work).
+// (for bench work). Entered from node/main.cpp when --decode is given.
 //   aras-gateway --decode --dbc FILE --can URL [--count N] [--timeout S] [--fast]
 // Every frame gets a line: its signals when it decodes, E2E-checks and lies inside the DBC
 // ranges, else "valid": false with the reason. Bad arguments: one line, exit 2.
@@ -16,6 +16,7 @@
 #include "aras/gateway/e2e.hpp"
 #include "aras/gateway/signal_codec.hpp"
 #include "aras/runtime/json_writer.hpp"
+#include "decode.hpp"
 
 namespace {
 
@@ -65,7 +66,7 @@ int run(int argc, char** argv) {
       throw UsageError("unknown option " + arg);
     }
   }
-  if (!decode) throw UsageError("only --decode mode is available in this build");
+  if (!decode) throw UsageError("--decode expected");
   if (dbc_file.empty() || url.empty()) throw UsageError("--decode needs --dbc FILE and --can URL");
 
   const Dbc dbc = load_dbc(dbc_file);
@@ -144,7 +145,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int decode_main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
