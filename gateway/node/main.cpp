@@ -263,9 +263,11 @@ int node_main(int argc, char** argv) {
     }
   };
   node.subscribe<aras::msg::WarningPubSubType>(
-      "aras/warning", [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); });
+      "aras/warning", [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); },
+      aras::runtime::Node::Input::kOptional);
   node.subscribe<aras::msg::HmiCommandPubSubType>(
-      "aras/hmi/command", [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); });
+      "aras/hmi/command", [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); },
+      aras::runtime::Node::Input::kOptional);
 
   std::uint64_t reported_drops = 0;
   node.every(0.002, [&] {
@@ -277,15 +279,28 @@ int node_main(int argc, char** argv) {
     for (const TopicSample& s : batch) topics.at(s.mapping->topic).publish(s);
     for (; reported_drops < drops.load(); ++reported_drops) node.count_drop();
   });
+  // Health: late messages, and the frames dropped in the last second per message and reason.
+  std::map<std::string, std::uint64_t> dropped_before;
+  std::uint64_t health_ticks = 0;
+  std::string recent_drops;
   node.every(0.1, [&] {
     const double now = aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
     std::vector<std::string> late;
     {
       std::lock_guard<std::mutex> lock(mutex);
       late = assembler.overdue(now);
+      if (++health_ticks % 10 == 0) {
+        recent_drops.clear();
+        for (const auto& [why, total] : drops_by_reason) {
+          const std::uint64_t fresh = total - dropped_before[why];
+          if (fresh > 0) recent_drops += (recent_drops.empty() ? "" : "; ") + why + " x" + std::to_string(fresh);
+          dropped_before[why] = total;
+        }
+      }
     }
     std::string reason;
     for (const auto& name : late) reason += (reason.empty() ? "no recent frame: " : ", ") + name;
+    if (!recent_drops.empty()) reason += (reason.empty() ? "dropped in the last second: " : "; dropped: ") + recent_drops;
     if (bus->end_of_input()) reason = "CAN replay finished";
     node.set_health(reason.empty() ? HealthState::kOk : HealthState::kDegraded, reason);
   });

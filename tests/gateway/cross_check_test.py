@@ -125,7 +125,40 @@ def python_can_cross_check(gateway, dbc):
     print("python-can udp_multicast: %d frames received and decoded" % len(frames))
 
 
+def bad_input(gateway, dbc):
+    """Every kind of bad frame is reported, never decoded as good data."""
+    good = bytearray.fromhex("FDBC93238CB40093")  # IMU_Rates, counter 0 (e2e_vectors.txt)
+    repeated = good
+    bad_crc = bytearray(good)
+    bad_crc[7] ^= 0x01
+    out_of_range = bytearray(8)  # GNSS_Latitude raw 0x7FFFFFFF = 214.7 deg > 90
+    out_of_range[0:4] = b"\x7f\xff\xff\xff"
+    lines = ["(1.0) can0 100#" + good.hex(), "(1.01) can0 100#" + repeated.hex(),
+             "(1.02) can0 101#" + bad_crc.hex(), "(1.03) can0 100#00112233",
+             "(1.04) can0 555#0011", "(1.05) can0 110#" + out_of_range.hex(),
+             "(1.06) can0 20000080#0000000000000000", "garbage"]
+    with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as log:
+        log.write("\n".join(lines) + "\n")
+    try:
+        result = subprocess.run([gateway, "--decode", "--dbc", dbc, "--can", "candump:" + log.name,
+                                 "--fast"], capture_output=True, text=True, timeout=60)
+    finally:
+        os.unlink(log.name)
+    records = [json.loads(line) for line in result.stdout.splitlines()]
+    expected = [None, "repeated counter", "wrong CRC", "DLC 4, DBC says 8", "unknown identifier",
+                "GNSS_Latitude out of its DBC range", "error frame"]
+    check(len(records) == len(expected), "one record per frame: %r" % records)
+    for record, error in zip(records, expected):
+        check(record["valid"] == (error is None) and record.get("error") == error,
+              "expected %r: %r" % (error, record))
+        check(error is None or "signals" not in record, "no values from a bad frame")
+    check("1 malformed input" in result.stderr and ":8: " in result.stderr,
+          "the malformed line is counted and located: %r" % result.stderr)
+    print("bad input: every kind reported, none decoded")
+
+
 if __name__ == "__main__":
+    bad_input(sys.argv[1], sys.argv[2])
     canmatrix_cross_check(sys.argv[1], sys.argv[2])
     python_can_cross_check(sys.argv[1], sys.argv[2])
     print("gateway cross-check: passed")

@@ -134,8 +134,9 @@ def main(gateway, topic, cw, dbc):
         sender.corrupt_after = 0.0
         health = Process([topic, "echo", "aras/health", "--json"], name="health")
         try:
-            first(health, "gateway drops", lambda h: h["component_name"] == "gateway" and h["drops"] > 10,
-                  timeout=10.0)
+            dropped = first(health, "gateway drops", lambda h: h["component_name"] == "gateway"
+                            and h["drops"] > 10 and "wrong CRC" in h["reason"], timeout=10.0)
+            check("IMU_Rates: wrong CRC" in dropped["reason"], "per message: %r" % dropped["reason"])
         finally:
             health.stop()
         # The --record log is a candump log the gateway itself can replay.

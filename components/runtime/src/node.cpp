@@ -305,7 +305,11 @@ void Node::process_inputs() {
 }
 
 void Node::publish_health(bool force) {
-  HealthReport report = assess_health(component_state_, component_reason_, last_inputs_);
+  std::vector<InputStatus> required;
+  for (std::size_t i = 0; i < last_inputs_.size(); ++i) {
+    if (required_[i]) required.push_back(last_inputs_[i]);
+  }
+  HealthReport report = assess_health(component_state_, component_reason_, required);
   const bool changed = report.state != health_->last.state || report.reason != health_->last.reason;
   if (!force && !changed) return;
   auto& sample = health_->sample;

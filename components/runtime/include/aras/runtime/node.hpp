@@ -205,15 +205,21 @@ class Node {
     return ref;
   }
 
+  // Whether a stale input degrades the node: optional inputs (a gateway forwarding HMI commands
+  // that may have no producer) are reported in aras/health but do not change its state.
+  enum class Input { kRequired, kOptional };
+
   // The callback runs on the spin() thread for every valid sample.
   template <class PubSubType>
-  Subscription<PubSubType>& subscribe(
-      const std::string& topic, typename Subscription<PubSubType>::Callback on_sample) {
+  Subscription<PubSubType>& subscribe(const std::string& topic,
+                                      typename Subscription<PubSubType>::Callback on_sample,
+                                      Input role = Input::kRequired) {
     auto subscription = std::make_unique<Subscription<PubSubType>>(
         topic, start_ns_, options_.startup_timeout, [this] { wake(); }, std::move(on_sample));
     auto& ref = *subscription;
     create_reader(topic, new PubSubType(), subscription.get());
     subscriptions_.push_back(std::move(subscription));
+    required_.push_back(role == Input::kRequired);
     return ref;
   }
 
@@ -264,6 +270,7 @@ class Node {
   std::vector<std::shared_ptr<void>> owned_;
   std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;
   std::vector<InputStatus> last_inputs_;
+  std::vector<bool> required_;  // per subscription: counts for the health state
   std::vector<Timer> timers_;
 
   struct HealthWriter;
