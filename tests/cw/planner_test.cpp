@@ -198,6 +198,24 @@ TEST_F(Planner, WarmStartNeedsFewerIterationsThanACold) {
   EXPECT_LT(warm, cold);
 }
 
+// A road ahead matched 10 m back (an older state) plans like one matched where the vehicle is.
+TEST_F(Planner, RoadAheadOffsetSkipsTheDistanceAlreadyRidden) {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{100.0, 50.0, 40.0, 20.0});
+  RoadAhead late = road.ahead(40.0);
+  late.offset = 10.0;
+  const PreviewManoeuvre from_late = planner_.plan(cruising(20.0), late);
+  planner_.reset();
+  const PreviewManoeuvre from_here = planner_.plan(cruising(20.0), road.ahead(50.0));
+  ASSERT_EQ(from_late.status, PlanStatus::kOk);
+  ASSERT_EQ(from_here.status, PlanStatus::kOk);
+  ASSERT_EQ(from_late.size(), from_here.size());
+  for (std::size_t i = 0; i < from_late.size(); i += 10) {
+    EXPECT_NEAR(from_late.kappa[i], from_here.kappa[i], 1e-12) << i;
+    EXPECT_NEAR(from_late.u[i], from_here.u[i], 0.05) << i;
+  }
+}
+
 TEST_F(Planner, TooShortARoadAheadFails) {
   SyntheticRoad road;
   EXPECT_EQ(planner_.plan(cruising(20.0), road.ahead(0.0, 30.0)).status, PlanStatus::kFailed);

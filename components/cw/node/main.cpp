@@ -3,6 +3,7 @@
 // instance of aras/warning; UNAVAILABLE while an input is stale or invalid.
 //   aras-cw [--config FILE]   (default: config/cw/cw.yaml of the installation or source tree)
 // A bad configuration is a one-line error and exit code 2, before the node joins the bus.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -77,6 +78,7 @@ bool to_core(const aras::msg::RoadAhead& road, aras::cw::RoadAhead& out, std::st
   out.b_left = road.b_left();
   out.b_right = road.b_right();
   out.distance_to_next_curve = road.distance_to_next_curve();
+  out.offset = 0.0;
   return true;
 }
 
@@ -181,6 +183,17 @@ int run(int argc, char** argv) {
     }
     ridden_stamp = stamp;
     road_ahead.s = ridden;
+    // The road ahead was matched from the state of its stamp; the vehicle has moved on since.
+    const std::uint64_t road_stamp = road.header().stamp_ns();
+    if (road_stamp != 0 && stamp > road_stamp) {
+      road_ahead.offset = std::clamp(
+          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - road_stamp)), 0.0,
+          0.5 * road_ahead.length());
+      if (road_ahead.distance_to_next_curve > 0.0) {
+        road_ahead.distance_to_next_curve =
+            std::max(0.0, road_ahead.distance_to_next_curve - road_ahead.offset);
+      }
+    }
     const auto& plan = planner.plan(to_core(state, road), road_ahead);
     to_idl(plan, preview);
     preview.state_stamp_ns(state.header().stamp_ns());

@@ -112,7 +112,7 @@ struct PreviewPlanner::Impl {
     for (int k = 0; k < nodes; ++k) {
       const double d = k * ds;
       const auto node = static_cast<std::size_t>(k);
-      data.kappa[node] = sample_at(road.kappa, road.spacing, d);
+      data.kappa[node] = sample_at(road.kappa, road.spacing, road.offset + d);
       double* lo = data.lower.data() + k * kNodeVariables;
       double* hi = data.upper.data() + k * kNodeVariables;
       const double blend = std::min(1.0, d / recovery);  // 0 at the start, 1 after recovery
@@ -128,8 +128,8 @@ struct PreviewPlanner::Impl {
       lo[kYawJerk] = -jpsi, hi[kYawJerk] = jpsi;
       lo[kEnvelopeExcess] = 0.0, hi[kEnvelopeExcess] = 10.0;
 
-      double left = sample_at(road.b_left, road.spacing, d) - options.lane_margin;
-      double right = sample_at(road.b_right, road.spacing, d) + options.lane_margin;
+      double left = sample_at(road.b_left, road.spacing, road.offset + d) - options.lane_margin;
+      double right = sample_at(road.b_right, road.spacing, road.offset + d) + options.lane_margin;
       if (right > left) left = right = 0.5 * (left + right);
       // A rider outside the lane margin is led back in over the recovery distance.
       lo[kOffset] = std::min(right, state.offset + blend * (right - state.offset));

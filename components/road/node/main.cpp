@@ -74,7 +74,8 @@ int run(int argc, char** argv) {
   aras::msg::RoadAhead out;
   std::vector<double> kappa, b_left, b_right, limits;
   node.every(1.0 / options.rate, [&] {
-    out.header().stamp_ns(0);
+    // The road ahead is valid for the position it was matched from: the state's stamp.
+    out.header().stamp_ns(have_state ? state.header().stamp_ns() : 0);
     out.sample_spacing(options.ahead.step);
     std::string why;
     aras::road::MapMatch match;

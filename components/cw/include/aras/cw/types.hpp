@@ -23,13 +23,17 @@ struct VehicleState {
 struct RoadAhead {
   double s = 0.0;                   // arc length of the vehicle along the lane centre [m]
   double spacing = 1.0;             // between samples [m] > 0
+  // How far the vehicle is past the first sample: the road ahead was matched from an older
+  // position than the state planned from [m] >= 0.
+  double offset = 0.0;
   std::vector<double> kappa;        // lane centre curvature, + left [1/m]
   std::vector<double> b_left;       // lane centre to the usable left border, > 0 [m]
   std::vector<double> b_right;      // lane centre to the usable right border, < 0 [m]
   double distance_to_next_curve = -1.0;  // to the next curve start, -1 if none ahead [m]
 
+  // Road ahead of the vehicle [m].
   double length() const {
-    return kappa.empty() ? 0.0 : spacing * static_cast<double>(kappa.size() - 1);
+    return kappa.empty() ? 0.0 : spacing * static_cast<double>(kappa.size() - 1) - offset;
   }
 };
 
