@@ -1,6 +1,6 @@
 # Core: DBC parser, bit-exact signal codec, E2E protection, candump format, CAN backends. No DDS.
 add_library(aras_gateway_core STATIC src/dbc.cpp src/signal_codec.cpp src/e2e.cpp src/candump.cpp
-                                     src/can_bus.cpp src/mapping.cpp)
+                                     src/can_bus.cpp src/mapping.cpp src/frame_check.cpp)
 target_include_directories(aras_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aras_gateway_core PUBLIC aras_config)
 aras_project_warnings(aras_gateway_core)

@@ -14,6 +14,7 @@
 #include "aras/gateway/can_bus.hpp"
 #include "aras/gateway/dbc.hpp"
 #include "aras/gateway/e2e.hpp"
+#include "aras/gateway/frame_check.hpp"
 #include "aras/gateway/signal_codec.hpp"
 #include "aras/runtime/json_writer.hpp"
 #include "decode.hpp"
@@ -93,32 +94,11 @@ int run(int argc, char** argv) {
     out.field("channel", frame.channel);
     out.field("id", static_cast<std::uint64_t>(frame.id));
     out.field("extended", frame.extended);
-    std::string error;
-    const DbcMessage* message = frame.error || frame.rtr ? nullptr : dbc.message(frame.id, frame.extended);
-    if (frame.error) {
-      error = "error frame";
-    } else if (frame.rtr) {
-      error = "remote request";
-    } else if (message == nullptr) {
-      error = "unknown identifier";
-    } else if (frame.length != message->dlc) {
-      error = "DLC " + std::to_string(frame.length) + ", DBC says " + std::to_string(message->dlc);
-    } else if (!decode_message(*message, frame, decoded)) {
-      error = "a signal lies past the frame";
-    } else if (const auto e2e = e2e_signals(*message)) {
-      const E2eResult result = checker.check(*message, *e2e, frame);
-      if (result != E2eResult::kOk) error = to_string(result);
-    }
+    const FrameCheck check = check_frame(dbc, frame, checker, decoded);
+    const DbcMessage* message = check.message;
+    const std::string& error = check.error;
     if (message != nullptr) {
       out.field("message", message->name);
-      if (error.empty()) {
-        for (const DecodedSignal& d : decoded) {
-          if (!d.in_range) {
-            error = d.signal->name + " out of its DBC range";
-            break;
-          }
-        }
-      }
     } else {
       out.key("message");
       out.null();

@@ -5,6 +5,7 @@
 // assembled into aras/sensor/{imu,gnss,vehicle,radar} samples (config/can/gateway.yaml), and
 // aras/warning and aras/hmi/command samples are encoded back into ARAS_Warning and HMI_Command
 // frames with counter and CRC. Bad frames are dropped and counted in aras/health.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "aras/gateway/candump.hpp"
 #include "aras/gateway/dbc.hpp"
 #include "aras/gateway/e2e.hpp"
+#include "aras/gateway/frame_check.hpp"
 #include "aras/gateway/mapping.hpp"
 #include "aras/gateway/signal_codec.hpp"
 #include "aras/msg/hmiPubSubTypes.h"
@@ -173,7 +175,12 @@ int node_main(int argc, char** argv) {
 
   CanBusOptions bus_options;
   for (const ReceiveMapping& r : mapping.receive) {
-    for (const FieldRule& f : r.fields) bus_options.receive_ids.push_back(f.source.message->id);
+    for (const FieldRule& f : r.fields) {
+      auto& ids = bus_options.receive_ids;
+      if (std::find(ids.begin(), ids.end(), f.source.message->id) == ids.end()) {
+        ids.push_back(f.source.message->id);
+      }
+    }
   }
   const auto bus = open_can_bus(can_url, bus_options);
   std::ofstream record;
@@ -199,8 +206,6 @@ int node_main(int argc, char** argv) {
   std::atomic<bool> running{true};
   std::map<std::string, std::uint64_t> drops_by_reason;
   SensorAssembler assembler(mapping);
-  std::map<std::uint32_t, bool> transmitted_ids;
-  for (const TransmitMapping& t : mapping.transmit) transmitted_ids[t.message->id] = true;
   std::thread receiver([&] {
     E2eChecker checker;
     std::vector<DecodedSignal> decoded;
@@ -212,22 +217,11 @@ int node_main(int argc, char** argv) {
         continue;
       }
       if (record.is_open()) record << format_candump_line(frame) << '\n';
-      const DbcMessage* message = frame.error || frame.rtr ? nullptr : dbc.message(frame.id, frame.extended);
-      std::string reason;
-      if (frame.error) reason = "error frame";
-      else if (message == nullptr) reason = transmitted_ids.count(frame.id) ? "" : "unknown identifier";
-      else if (frame.length != message->dlc) reason = message->name + ": wrong DLC";
-      else if (!decode_message(*message, frame, decoded)) reason = message->name + ": undecodable";
-      else if (const auto e2e = e2e_signals(*message)) {
-        const E2eResult result = checker.check(*message, *e2e, frame);
-        if (result != E2eResult::kOk) reason = message->name + ": " + to_string(result);
-      }
-      if (reason.empty() && message != nullptr) {
-        for (const DecodedSignal& d : decoded) {
-          if (!d.in_range) reason = message->name + ": " + d.signal->name + " out of range";
-        }
-      }
-      if (message == nullptr && reason.empty()) continue;  // our own transmission, looped back
+      const FrameCheck check = check_frame(dbc, frame, checker, decoded);
+      const DbcMessage* message = check.message;
+      // Our own transmissions looped back by multicast decode like any frame and feed no topic.
+      const std::string reason =
+          check.error.empty() || message == nullptr ? check.error : message->name + ": " + check.error;
       if (!reason.empty()) {
         ++drops;
         std::lock_guard<std::mutex> lock(mutex);
