@@ -222,6 +222,12 @@ Offset lane_centre(const Road& road, double s, int id) {
           base.ddt + side * (inner.ddt + 0.5 * own.ddt)};
 }
 
+LaneBorders lane_borders(const Road& road, double s, int id) {
+  const double outer = lane_border(road, s, id).t;
+  const double inner = lane_border(road, s, id > 0 ? id - 1 : id + 1).t;
+  return id > 0 ? LaneBorders{outer, inner} : LaneBorders{inner, outer};
+}
+
 double lane_width(const Road& road, double s, int id) {
   Offset inner, own;
   widths_to(road, s, id, inner, own);

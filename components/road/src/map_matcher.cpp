@@ -59,9 +59,9 @@ MapMatch MapMatcher::candidate(const Road& road, double s_guess, double x, doubl
   for (const auto* side : {&section.right, &section.left}) {
     for (const Lane& lane : *side) {
       if (lane.type == "none") continue;
-      const double outer = lane_border(road, s, lane.id).t;
-      const double inner = lane_border(road, s, lane.id > 0 ? lane.id - 1 : lane.id + 1).t;
-      const double lo = std::min(inner, outer), hi = std::max(inner, outer);
+      const LaneBorders borders = lane_borders(road, s, lane.id);
+      const double lo = std::min(borders.left, borders.right);
+      const double hi = std::max(borders.left, borders.right);
       const double outside = t < lo ? lo - t : (t > hi ? t - hi : 0.0);
       const int direction = driving_direction(road, lane.id);
       const Offset centre = lane_centre(road, s, lane.id);

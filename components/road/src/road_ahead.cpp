@@ -20,11 +20,9 @@ struct Walker {
 AheadSample sample_at(const Road& road, int lane, double s, int direction, double distance) {
   const Offset centre = lane_centre(road, s, lane);
   const OffsetPose pose = offset_pose(road, s, centre);
-  const int inner_id = lane > 0 ? lane - 1 : lane + 1;
-  const double outer = lane_border(road, s, lane).t;
-  const double inner = lane_border(road, s, inner_id).t;
-  const double left_border = lane > 0 ? outer : inner;
-  const double right_border = lane > 0 ? inner : outer;
+  const LaneBorders borders = lane_borders(road, s, lane);
+  const double left_border = borders.left;
+  const double right_border = borders.right;
   AheadSample sample;
   sample.distance = distance;
   sample.road = &road;

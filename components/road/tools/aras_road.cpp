@@ -187,11 +187,10 @@ void sample_road(const Road& road, double step, const std::optional<int>& lane) 
       }
       const Offset centre = lane_centre(road, s, *lane);
       const OffsetPose pose = offset_pose(road, s, centre);
-      const double outer = lane_border(road, s, *lane).t;
-      const double inner = lane_border(road, s, *lane > 0 ? *lane - 1 : *lane + 1).t;
+      const LaneBorders borders = lane_borders(road, s, *lane);
       x = pose.pose.x, y = pose.pose.y, hdg = pose.pose.hdg, kappa = pose.pose.kappa;
-      left = (*lane > 0 ? outer : inner) - centre.t;
-      right = (*lane > 0 ? inner : outer) - centre.t;
+      left = borders.left - centre.t;
+      right = borders.right - centre.t;
     } else {
       const Pose pose = reference_pose(road, s);
       const LaneSection& section = road.section_at(s);

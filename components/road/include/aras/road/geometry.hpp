@@ -31,6 +31,12 @@ Offset lane_offset(const Road& road, double s);
 Offset lane_border(const Road& road, double s, int id);
 // Centre line of lane `id`: midway between its inner and outer borders.
 Offset lane_centre(const Road& road, double s, int id);
+// The two borders of lane `id` at s as lateral offsets (left > right), whichever side it is on.
+struct LaneBorders {
+  double left = 0.0, right = 0.0;  // [m]
+};
+LaneBorders lane_borders(const Road& road, double s, int id);
+
 // Width of lane `id` at s (its width polynomial of the lane section at s) [m].
 double lane_width(const Road& road, double s, int id);
 
