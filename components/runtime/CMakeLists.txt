@@ -1,7 +1,7 @@
 # aras_config: YAML loading, bus table, input freshness, JSON output, install paths; no DDS, so
 # component cores and tools may use it.
 add_library(aras_config STATIC src/config.cpp src/bus.cpp src/clock.cpp src/health.cpp
-                        src/json_writer.cpp src/paths.cpp)
+                        src/json_writer.cpp src/paths.cpp src/statistics.cpp)
 target_include_directories(aras_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aras_config PUBLIC yaml-cpp)
 target_compile_definitions(aras_config PRIVATE

@@ -9,11 +9,14 @@
 #include <vector>
 
 #include "aras/cw/preview_planner.hpp"
+#include "aras/runtime/statistics.hpp"
 #include "shipped_options.hpp"
 #include "synthetic_road.hpp"
 
 namespace aras::cw {
 namespace {
+
+using runtime::percentile;
 
 struct RecordedStep {
   VehicleState state;
@@ -32,12 +35,6 @@ std::vector<RecordedStep> record_approach() {
     steps.push_back(step);
   }
   return steps;
-}
-
-double percentile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
 }
 
 void replay(benchmark::State& bench, bool warm) {

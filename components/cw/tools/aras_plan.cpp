@@ -19,11 +19,13 @@
 #include "aras/road/map.hpp"
 #include "aras/road/road_ahead.hpp"
 #include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/statistics.hpp"
 #include "aras/runtime/paths.hpp"
 
 namespace {
 
 using aras::runtime::JsonWriter;
+using aras::runtime::percentile;
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -172,13 +174,6 @@ void write_plan(JsonWriter& out, const aras::cw::CwOptions& o, const aras::cw::P
   write_array(out, "b_right", p.b_right);
   out.end_object();
   out.end_object();
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
 }
 
 void write_stats(JsonWriter& out, const char* name, const std::vector<double>& values) {
