@@ -16,12 +16,14 @@ function(aras_add_idl_library target idl_dir)
     string(APPEND includes "#include \"${name}TypeObject.h\"\n")
     string(APPEND register_calls "  register${name}Types();\n")
   endforeach()
-  # One call that registers every IDL file's TypeObjects, for introspection by name.
+  # One call (idempotent, thread-safe) that registers every IDL file's TypeObjects: for
+  # introspection by name, and before any participant exists (see create_participant).
   file(WRITE ${out_dir}/register_all_types.hpp
        "#pragma once\nnamespace aras::msg {\nvoid register_all_types();\n}\n")
   file(WRITE ${out_dir}/register_all_types.cxx
-       "#include \"register_all_types.hpp\"\n${includes}\nnamespace aras::msg {\n"
-       "void register_all_types() {\n${register_calls}}\n}  // namespace aras::msg\n")
+       "#include \"register_all_types.hpp\"\n#include <mutex>\n${includes}\nnamespace aras::msg {\n"
+       "void register_all_types() {\n  static std::once_flag once;\n"
+       "  std::call_once(once, [] {\n${register_calls}  });\n}\n}  // namespace aras::msg\n")
   list(APPEND sources ${out_dir}/register_all_types.cxx)
   set(generated ${sources})
   list(REMOVE_ITEM generated ${out_dir}/register_all_types.cxx)

@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "aras/msg/healthPubSubTypes.h"
+#include "aras/msg/register_all_types.hpp"
 #include "aras/runtime/paths.hpp"
 
 namespace aras::runtime {
@@ -80,6 +81,11 @@ NodeOptions load_node_options(const ConfigNode& config, const std::string& compo
 
 dds::DomainParticipant* create_participant(const NodeOptions& options,
                                            dds::DomainParticipantListener* listener) {
+  // Writers announce their types' TypeObjects, and Fast DDS 2.9's discovery threads resolve them
+  // in the process-wide TypeObjectFactory, where the generated types otherwise register lazily,
+  // concurrently, and sometimes not at all: a remote sequence type it has not seen crashes it.
+  // Registering every bus type before the participant exists closes both holes.
+  aras::msg::register_all_types();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const auto load = [factory](const std::string& file) {
     if (!file_exists(file) || factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {

@@ -121,10 +121,8 @@ void write_collection(JsonWriter& out, types::DynamicData& data,
 
 }  // namespace
 
-void register_bus_types() { aras::msg::register_all_types(); }
-
 types::DynamicType_ptr dynamic_type_of(const std::string& type_name) {
-  register_bus_types();
+  aras::msg::register_all_types();
   auto* factory = types::TypeObjectFactory::get_instance();
   const types::TypeIdentifier* identifier = factory->get_type_identifier(type_name, true);
   const types::TypeObject* object = factory->get_type_object(type_name, true);

@@ -11,9 +11,6 @@
 
 namespace aras::topic {
 
-// Registers the TypeObjects of every IDL file (idempotent).
-void register_bus_types();
-
 // The dynamic type of a registered IDL type, e.g. "aras::msg::Imu"; nullptr if unknown.
 eprosima::fastrtps::types::DynamicType_ptr dynamic_type_of(const std::string& type_name);
 

@@ -176,9 +176,6 @@ class DiscoveryListener : public dds::DomainParticipantListener {
 };
 
 int run_list(const Arguments& args) {
-  // Writers announce their TypeObjects; Fast DDS 2.9 crashes resolving a remote type whose
-  // sequence members it has never seen unless the local registry already holds them.
-  aras::topic::register_bus_types();
   DiscoveryListener listener;
   dds::DomainParticipant* participant =
       aras::runtime::create_participant(participant_options(args), &listener);
