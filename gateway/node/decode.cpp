@@ -3,6 +3,8 @@
 //   aras-gateway --decode --dbc FILE --can URL [--count N] [--timeout S] [--fast]
 // Every frame gets a line: its signals when it decodes, E2E-checks and lies inside the DBC
 // ranges, else "valid": false with the reason. Bad arguments: one line, exit 2.
+#include "decode.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -17,7 +19,6 @@
 #include "aras/gateway/frame_check.hpp"
 #include "aras/gateway/signal_codec.hpp"
 #include "aras/runtime/json_writer.hpp"
-#include "decode.hpp"
 
 namespace {
 
@@ -57,12 +58,14 @@ int run(int argc, char** argv) {
       const std::string text = value();
       char* end = nullptr;
       count = std::strtol(text.c_str(), &end, 10);
-      if (*end != '\0' || *count <= 0) throw UsageError("--count: '" + text + "' is not a positive integer");
+      if (*end != '\0' || *count <= 0)
+        throw UsageError("--count: '" + text + "' is not a positive integer");
     } else if (arg == "--timeout") {
       const std::string text = value();
       char* end = nullptr;
       timeout = std::strtod(text.c_str(), &end);
-      if (*end != '\0' || !(*timeout > 0)) throw UsageError("--timeout: '" + text + "' is not a positive number");
+      if (*end != '\0' || !(*timeout > 0))
+        throw UsageError("--timeout: '" + text + "' is not a positive number");
     } else {
       throw UsageError("unknown option " + arg);
     }
@@ -79,8 +82,10 @@ int run(int argc, char** argv) {
   long printed = 0;
   const auto start = std::chrono::steady_clock::now();
   while (!g_stop && (!count || printed < *count)) {
-    if (timeout && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > *timeout) {
-      std::fprintf(stderr, "aras-gateway: %ld of %ld frames within %.1f s\n", printed, count.value_or(0), *timeout);
+    if (timeout && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+                       *timeout) {
+      std::fprintf(stderr, "aras-gateway: %ld of %ld frames within %.1f s\n", printed,
+                   count.value_or(0), *timeout);
       return 1;
     }
     CanFrame frame;

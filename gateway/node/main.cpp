@@ -59,7 +59,8 @@ const Setters<aras::msg::Gnss> kGnss = {
     {"altitude", [](auto& m, double v) { m.altitude(v); }},
     {"speed", [](auto& m, double v) { m.speed(v); }},
     {"course", [](auto& m, double v) { m.course(v); }},
-    {"fix_type", [](auto& m, double v) {
+    {"fix_type",
+     [](auto& m, double v) {
        m.fix_type(static_cast<aras::msg::GnssFixType>(std::clamp(static_cast<int>(v), 0, 6)));
      }},
     {"satellites", [](auto& m, double v) { m.satellites(static_cast<std::uint16_t>(v)); }},
@@ -91,10 +92,14 @@ const Setters<aras::msg::Radar> kRadar = {
 template <class T>
 void check_fields(const ReceiveMapping& r, const Setters<T>& setters, const std::string& file) {
   for (const FieldRule& f : r.fields) {
-    if (!setters.count(f.field)) throw ConfigError(file + ": receive." + r.topic + ".fields." + f.field + ": not a field of the topic");
+    if (!setters.count(f.field))
+      throw ConfigError(file + ": receive." + r.topic + ".fields." + f.field +
+                        ": not a field of the topic");
   }
   for (const ValidityRule& v : r.validity) {
-    if (!setters.count(v.field)) throw ConfigError(file + ": receive." + r.topic + ".validity." + v.field + ": not a field of the topic");
+    if (!setters.count(v.field))
+      throw ConfigError(file + ": receive." + r.topic + ".validity." + v.field +
+                        ": not a field of the topic");
   }
 }
 
@@ -150,13 +155,23 @@ int node_main(int argc, char** argv) {
   std::string can_url, dbc_file, record_file;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (i + 1 >= argc) throw ConfigError("unknown argument '" + arg + "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
+    if (i + 1 >= argc)
+      throw ConfigError(
+          "unknown argument '" + arg +
+          "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
     const std::string value = argv[++i];
-    if (arg == "--config") config_file = value;
-    else if (arg == "--can") can_url = value;
-    else if (arg == "--dbc") dbc_file = value;
-    else if (arg == "--record") record_file = value;
-    else throw ConfigError("unknown argument '" + arg + "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
+    if (arg == "--config")
+      config_file = value;
+    else if (arg == "--can")
+      can_url = value;
+    else if (arg == "--dbc")
+      dbc_file = value;
+    else if (arg == "--record")
+      record_file = value;
+    else
+      throw ConfigError(
+          "unknown argument '" + arg +
+          "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
   }
   const ConfigNode config = ConfigNode::load_file(config_file);
   const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
@@ -166,11 +181,14 @@ int node_main(int argc, char** argv) {
   } else {
     config.skip("dbc");
   }
-  if (can_url.empty()) can_url = config.text("can");
-  else config.skip("can");
+  if (can_url.empty())
+    can_url = config.text("can");
+  else
+    config.skip("can");
   const Dbc dbc = load_dbc(dbc_file);
   const GatewayMapping mapping = load_mapping(config, dbc);
-  const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "gateway");
+  const aras::runtime::NodeOptions node_options =
+      aras::runtime::load_node_options(config, "gateway");
   config.finish();
 
   CanBusOptions bus_options;
@@ -192,11 +210,17 @@ int node_main(int argc, char** argv) {
   aras::runtime::Node node(node_options);
   std::map<std::string, SensorTopic> topics;
   for (const ReceiveMapping& r : mapping.receive) {
-    if (r.topic == "aras/sensor/imu") topics[r.topic] = make_sensor_topic<aras::msg::ImuPubSubType>(node, r, kImu, config_file);
-    else if (r.topic == "aras/sensor/gnss") topics[r.topic] = make_sensor_topic<aras::msg::GnssPubSubType>(node, r, kGnss, config_file);
-    else if (r.topic == "aras/sensor/vehicle") topics[r.topic] = make_sensor_topic<aras::msg::VehicleSensorsPubSubType>(node, r, kVehicle, config_file);
-    else if (r.topic == "aras/sensor/radar") topics[r.topic] = make_sensor_topic<aras::msg::RadarPubSubType>(node, r, kRadar, config_file);
-    else throw ConfigError(config_file + ": receive." + r.topic + ": not a sensor topic of the bus");
+    if (r.topic == "aras/sensor/imu")
+      topics[r.topic] = make_sensor_topic<aras::msg::ImuPubSubType>(node, r, kImu, config_file);
+    else if (r.topic == "aras/sensor/gnss")
+      topics[r.topic] = make_sensor_topic<aras::msg::GnssPubSubType>(node, r, kGnss, config_file);
+    else if (r.topic == "aras/sensor/vehicle")
+      topics[r.topic] =
+          make_sensor_topic<aras::msg::VehicleSensorsPubSubType>(node, r, kVehicle, config_file);
+    else if (r.topic == "aras/sensor/radar")
+      topics[r.topic] = make_sensor_topic<aras::msg::RadarPubSubType>(node, r, kRadar, config_file);
+    else
+      throw ConfigError(config_file + ": receive." + r.topic + ": not a sensor topic of the bus");
   }
 
   // Receive thread: frames in, checked and assembled samples out to the node thread.
@@ -220,8 +244,9 @@ int node_main(int argc, char** argv) {
       const FrameCheck check = check_frame(dbc, frame, checker, decoded);
       const DbcMessage* message = check.message;
       // Our own transmissions looped back by multicast decode like any frame and feed no topic.
-      const std::string reason =
-          check.error.empty() || message == nullptr ? check.error : message->name + ": " + check.error;
+      const std::string reason = check.error.empty() || message == nullptr
+                                     ? check.error
+                                     : message->name + ": " + check.error;
       if (!reason.empty()) {
         ++drops;
         std::lock_guard<std::mutex> lock(mutex);
@@ -229,7 +254,8 @@ int node_main(int argc, char** argv) {
         continue;
       }
       samples.clear();
-      const double now = aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+      const double now =
+          aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
       std::lock_guard<std::mutex> lock(mutex);  // the assembler is shared with the health check
       assembler.on_frame(*message, decoded, now, samples);
       for (auto& s : samples) ready.push_back(std::move(s));
@@ -257,10 +283,12 @@ int node_main(int argc, char** argv) {
     }
   };
   node.subscribe<aras::msg::WarningPubSubType>(
-      "aras/warning", [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); },
+      "aras/warning",
+      [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); },
       aras::runtime::Node::Input::kOptional);
   node.subscribe<aras::msg::HmiCommandPubSubType>(
-      "aras/hmi/command", [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); },
+      "aras/hmi/command",
+      [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); },
       aras::runtime::Node::Input::kOptional);
 
   std::uint64_t reported_drops = 0;
@@ -278,7 +306,8 @@ int node_main(int argc, char** argv) {
   std::uint64_t health_ticks = 0;
   std::string recent_drops;
   node.every(0.1, [&] {
-    const double now = aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+    const double now =
+        aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
     std::vector<std::string> late;
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -287,14 +316,16 @@ int node_main(int argc, char** argv) {
         recent_drops.clear();
         for (const auto& [why, total] : drops_by_reason) {
           const std::uint64_t fresh = total - dropped_before[why];
-          if (fresh > 0) recent_drops += (recent_drops.empty() ? "" : "; ") + why + " x" + std::to_string(fresh);
+          if (fresh > 0)
+            recent_drops += (recent_drops.empty() ? "" : "; ") + why + " x" + std::to_string(fresh);
           dropped_before[why] = total;
         }
       }
     }
     std::string reason;
     for (const auto& name : late) reason += (reason.empty() ? "no recent frame: " : ", ") + name;
-    if (!recent_drops.empty()) reason += (reason.empty() ? "dropped in the last second: " : "; dropped: ") + recent_drops;
+    if (!recent_drops.empty())
+      reason += (reason.empty() ? "dropped in the last second: " : "; dropped: ") + recent_drops;
     if (bus->end_of_input()) reason = "CAN replay finished";
     node.set_health(reason.empty() ? HealthState::kOk : HealthState::kDegraded, reason);
   });

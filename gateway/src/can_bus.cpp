@@ -1,10 +1,6 @@
 #include "aras/gateway/can_bus.hpp"
 
 #include <arpa/inet.h>
-#include <cerrno>
-#include <chrono>
-#include <cstring>
-#include <fstream>
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
@@ -12,10 +8,14 @@
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
-#include <thread>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
 #include <msgpack.hpp>
+#include <thread>
 
 #include "aras/gateway/candump.hpp"
 
@@ -119,7 +119,8 @@ class UdpMulticastBus final : public CanBus {
     if (setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes) < 0 ||
         setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) < 0 ||
         setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) < 0 ||
-        setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &interface_address, sizeof interface_address) < 0 ||
+        setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &interface_address, sizeof interface_address) <
+            0 ||
         bind(fd_, reinterpret_cast<sockaddr*>(&bind_address), sizeof bind_address) < 0 ||
         setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &membership, sizeof membership) < 0) {
       fail(std::strerror(errno));
@@ -178,8 +179,9 @@ class UdpMulticastBus final : public CanBus {
     p.pack(frame.brs);
     p.pack(std::string("error_state_indicator"));
     p.pack(frame.esi);
-    const ssize_t sent = sendto(fd_, buffer.data(), buffer.size(), 0,
-                                reinterpret_cast<const sockaddr*>(&destination_), sizeof destination_);
+    const ssize_t sent =
+        sendto(fd_, buffer.data(), buffer.size(), 0,
+               reinterpret_cast<const sockaddr*>(&destination_), sizeof destination_);
     if (sent != static_cast<ssize_t>(buffer.size())) {
       last_error_ = url_ + ": send: " + std::strerror(errno);
       return false;
@@ -220,8 +222,10 @@ class UdpMulticastBus final : public CanBus {
         } else if (key == "is_error_frame") {
           frame.error = v.as<bool>();
         } else if (key == "channel") {
-          if (v.type == msgpack::type::STR) frame.channel = v.as<std::string>();
-          else if (v.type == msgpack::type::POSITIVE_INTEGER) frame.channel = std::to_string(v.as<std::uint64_t>());
+          if (v.type == msgpack::type::STR)
+            frame.channel = v.as<std::string>();
+          else if (v.type == msgpack::type::POSITIVE_INTEGER)
+            frame.channel = std::to_string(v.as<std::uint64_t>());
         } else if (key == "dlc") {
           const auto dlc = v.as<unsigned>();
           if (dlc > 64) return false;
@@ -257,12 +261,14 @@ class UdpMulticastBus final : public CanBus {
 // ---------------------------------------------------------------------------------------------
 class SocketCanBus final : public CanBus {
  public:
-  SocketCanBus(const std::string& interface, const CanBusOptions& options) : url_("socketcan:" + interface) {
+  SocketCanBus(const std::string& interface, const CanBusOptions& options)
+      : url_("socketcan:" + interface) {
     fd_ = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (fd_ < 0) {
       if (errno == EAFNOSUPPORT) {
-        throw CanBusError(url_ + ": this kernel has no SocketCAN support (socket(PF_CAN) failed "
-                                 "with EAFNOSUPPORT; CONFIG_CAN is not enabled)");
+        throw CanBusError(url_ +
+                          ": this kernel has no SocketCAN support (socket(PF_CAN) failed "
+                          "with EAFNOSUPPORT; CONFIG_CAN is not enabled)");
       }
       throw CanBusError(url_ + ": socket: " + std::strerror(errno));
     }
@@ -272,7 +278,8 @@ class SocketCanBus final : public CanBus {
     if (!options.receive_ids.empty()) {
       std::vector<can_filter> filters;
       for (const std::uint32_t id : options.receive_ids) {
-        filters.push_back({id, id > 0x7FF ? (CAN_EFF_FLAG | CAN_EFF_MASK) : (CAN_EFF_FLAG | CAN_SFF_MASK)});
+        filters.push_back(
+            {id, id > 0x7FF ? (CAN_EFF_FLAG | CAN_EFF_MASK) : (CAN_EFF_FLAG | CAN_SFF_MASK)});
       }
       if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
                      static_cast<socklen_t>(filters.size() * sizeof(can_filter))) < 0) {
@@ -350,7 +357,8 @@ class SocketCanBus final : public CanBus {
 std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions& options) {
   if (url.rfind("socketcan:", 0) == 0) {
     const std::string interface = url.substr(10);
-    if (interface.empty() || interface.size() >= IFNAMSIZ) throw CanBusError(url + ": bad interface name");
+    if (interface.empty() || interface.size() >= IFNAMSIZ)
+      throw CanBusError(url + ": bad interface name");
     return std::make_unique<SocketCanBus>(interface, options);
   }
   if (url.rfind("candump:", 0) == 0) {
@@ -373,7 +381,8 @@ std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions
     }
     return std::make_unique<UdpMulticastBus>(url, group, port, options.multicast_interface);
   }
-  throw CanBusError("'" + url + "' is not a CAN URL (socketcan:IFNAME, udp-multicast://GROUP:PORT, "
+  throw CanBusError("'" + url +
+                    "' is not a CAN URL (socketcan:IFNAME, udp-multicast://GROUP:PORT, "
                     "candump:FILE)");
 }
 

@@ -47,8 +47,8 @@ class Lexer {
       t.kind = Token::Kind::kNumber;
       while (pos_ < text_.size()) {
         const char d = text_[pos_];
-        const bool exponent_sign =
-            (d == '-' || d == '+') && !t.text.empty() && (t.text.back() == 'e' || t.text.back() == 'E');
+        const bool exponent_sign = (d == '-' || d == '+') && !t.text.empty() &&
+                                   (t.text.back() == 'e' || t.text.back() == 'E');
         if (std::isalnum(static_cast<unsigned char>(d)) || d == '.' || exponent_sign ||
             ((d == '-' || d == '+') && t.text.empty())) {
           t.text += d;
@@ -133,7 +133,8 @@ class Parser {
     const Token t = take(Token::Kind::kNumber, "a number");
     char* end = nullptr;
     const double value = std::strtod(t.text.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(value)) lexer_.fail(t.line, "'" + t.text + "' is not a number");
+    if (*end != '\0' || !std::isfinite(value))
+      lexer_.fail(t.line, "'" + t.text + "' is not a number");
     return value;
   }
   std::int64_t integer() {
@@ -151,7 +152,8 @@ class Parser {
         shift();
         return;
       }
-      if (current_.kind == Token::Kind::kWord && current_.column == 0 && current_.line != line) return;
+      if (current_.kind == Token::Kind::kWord && current_.column == 0 && current_.line != line)
+        return;
       shift();
     }
   }
@@ -201,7 +203,8 @@ class Parser {
     } else if (k == "VAL_") {
       value_table();
     } else {
-      skip_statement(start_line_);  // BA_DEF_, BA_DEF_DEF_, VAL_TABLE_, SIG_VALTYPE_, BO_TX_BU_, ...
+      skip_statement(
+          start_line_);  // BA_DEF_, BA_DEF_DEF_, VAL_TABLE_, SIG_VALTYPE_, BO_TX_BU_, ...
     }
   }
 
@@ -215,7 +218,8 @@ class Parser {
     m.name = take(Token::Kind::kWord, "a message name").text;
     expect(":");
     const std::int64_t dlc = integer();
-    if (dlc < 0 || dlc > 64) fail("message " + m.name + ": dlc " + std::to_string(dlc) + " out of range");
+    if (dlc < 0 || dlc > 64)
+      fail("message " + m.name + ": dlc " + std::to_string(dlc) + " out of range");
     m.dlc = static_cast<int>(dlc);
     m.transmitter = take(Token::Kind::kWord, "a transmitter").text;
     dbc_.messages.push_back(std::move(m));
@@ -229,7 +233,8 @@ class Parser {
       const std::string mux = current_.text;
       if (mux == "M") {
         s.multiplex = DbcSignal::Multiplex::kMultiplexor;
-      } else if (mux.size() > 1 && mux[0] == 'm' && std::isdigit(static_cast<unsigned char>(mux[1]))) {
+      } else if (mux.size() > 1 && mux[0] == 'm' &&
+                 std::isdigit(static_cast<unsigned char>(mux[1]))) {
         s.multiplex = DbcSignal::Multiplex::kMultiplexed;
         s.multiplex_value = std::strtoll(mux.c_str() + 1, nullptr, 10);
         // "m3M": multiplexed and itself a multiplexor (extended multiplexing), kept as multiplexed.
@@ -251,7 +256,8 @@ class Parser {
       sign = order_text.back();
       order_text.pop_back();
     }
-    if (order_text != "0" && order_text != "1") lexer_.fail(order.line, "byte order must be 0 or 1");
+    if (order_text != "0" && order_text != "1")
+      lexer_.fail(order.line, "byte order must be 0 or 1");
     s.little_endian = order_text == "1";
     if (sign == 0) {
       if (!at("+") && !at("-")) fail("signal " + s.name + ": expected '+' or '-'");
@@ -259,8 +265,10 @@ class Parser {
       shift();
     }
     s.is_signed = sign == '-';
-    if (s.length < 1 || s.length > 64) lexer_.fail(line, "signal " + s.name + ": length out of range");
-    if (s.start_bit < 0 || s.start_bit > 511) lexer_.fail(line, "signal " + s.name + ": start bit out of range");
+    if (s.length < 1 || s.length > 64)
+      lexer_.fail(line, "signal " + s.name + ": length out of range");
+    if (s.start_bit < 0 || s.start_bit > 511)
+      lexer_.fail(line, "signal " + s.name + ": start bit out of range");
     expect("(");
     s.factor = number();
     expect(",");

@@ -18,7 +18,8 @@ FrameCheck check_frame(const Dbc& dbc, const CanFrame& frame, E2eChecker& checke
   if (message == nullptr) {
     check.error = "unknown identifier";
   } else if (frame.length != message->dlc) {
-    check.error = "DLC " + std::to_string(frame.length) + ", DBC says " + std::to_string(message->dlc);
+    check.error =
+        "DLC " + std::to_string(frame.length) + ", DBC says " + std::to_string(message->dlc);
   } else if (!decode_message(*message, frame, decoded)) {
     check.error = "a signal lies past the frame";
   } else if (const auto e2e = e2e_signals(*message)) {

@@ -87,7 +87,8 @@ GatewayMapping load_mapping(const ConfigNode& config, const Dbc& dbc) {
         TransmitRule rule;
         rule.signal = t.message->signal(signal_name);
         if (rule.signal == nullptr) {
-          throw ConfigError(signals.where(signal_name) + ": message " + name + " has no such signal");
+          throw ConfigError(signals.where(signal_name) + ": message " + name +
+                            " has no such signal");
         }
         if (signals.is_map(signal_name)) {
           const ConfigNode spec = signals.child(signal_name);
@@ -133,8 +134,10 @@ void SensorAssembler::on_frame(const DbcMessage& message, const std::vector<Deco
       sources_fresh = sources_fresh && ok;
       double value = 0.0;
       if (found != latest_.end()) {
-        value = f.bit >= 0 ? static_cast<double>((static_cast<std::uint64_t>(found->second.raw) >> f.bit) & 1u)
-                           : found->second.value * f.scale;
+        value =
+            f.bit >= 0
+                ? static_cast<double>((static_cast<std::uint64_t>(found->second.raw) >> f.bit) & 1u)
+                : found->second.value * f.scale;
       }
       sample.values[f.field] = value;
     }
@@ -164,8 +167,9 @@ std::vector<std::string> SensorAssembler::overdue(double now) const {
   return late;
 }
 
-bool encode_transmit(const TransmitMapping& mapping, const std::map<std::string, FieldValue>& fields,
-                     CanFrame& frame, std::string& error) {
+bool encode_transmit(const TransmitMapping& mapping,
+                     const std::map<std::string, FieldValue>& fields, CanFrame& frame,
+                     std::string& error) {
   frame = CanFrame{};
   frame.id = mapping.message->id;
   frame.extended = mapping.message->extended;

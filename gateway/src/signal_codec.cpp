@@ -31,7 +31,8 @@ bool for_each_bit_msb_first(const DbcSignal& s, std::size_t frame_bits, F&& f) {
 bool decode_raw(const DbcSignal& signal, const CanFrame& frame, std::int64_t& raw) {
   std::uint64_t bits = 0;
   const bool fits = for_each_bit_msb_first(signal, frame.length * 8u, [&](int position) {
-    bits = (bits << 1) | ((frame.data[static_cast<std::size_t>(position / 8)] >> (position % 8)) & 1u);
+    bits =
+        (bits << 1) | ((frame.data[static_cast<std::size_t>(position / 8)] >> (position % 8)) & 1u);
   });
   if (!fits) return false;
   if (signal.is_signed && signal.length < 64 && (bits >> (signal.length - 1)) & 1u) {

@@ -13,8 +13,8 @@
 namespace aras::cw::testing {
 
 struct ApproachStep {
-  double time = 0.0;            // since the approach started [s]
-  double s = 0.0;               // [m]
+  double time = 0.0;  // since the approach started [s]
+  double s = 0.0;     // [m]
   VehicleState state;
   PreviewManoeuvre plan;
   WarningDecision warning;

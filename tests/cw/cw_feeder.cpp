@@ -19,9 +19,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     const double value = std::atof(argv[i + 1]);
-    if (arg == "--speed") speed = value;
-    else if (arg == "--distance") distance = value;
-    else if (arg == "--radius") radius = value;
+    if (arg == "--speed")
+      speed = value;
+    else if (arg == "--distance")
+      distance = value;
+    else if (arg == "--radius")
+      radius = value;
     else {
       std::fprintf(stderr, "cw_feeder: unknown argument %s\n", arg.c_str());
       return 2;

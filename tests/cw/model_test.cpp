@@ -84,7 +84,8 @@ TEST_F(NlpDerivatives, JacobianMatchesFiniteDifferences) {
       nlp_->eval_g(dims.variables, xp.data(), true, dims.constraints, gp.data());
       nlp_->eval_g(dims.variables, xm.data(), true, dims.constraints, gm.data());
       for (int i = 0; i < dims.constraints; ++i) {
-        const double fd = (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
+        const double fd =
+            (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
         const double exact = dense[static_cast<std::size_t>(i * dims.variables + j)];
         ASSERT_NEAR(exact, fd, 1e-5 * std::max(1.0, std::abs(fd))) << "row " << i << " col " << j;
       }
@@ -124,8 +125,8 @@ TEST_F(NlpDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
       std::vector<double> v(r.size());
       nlp_->eval_jac_g(dims.variables, at.data(), true, dims.constraints, dims.jacobian_nonzeros,
                        r.data(), c.data(), nullptr);
-      nlp_->eval_jac_g(dims.variables, at.data(), false, dims.constraints,
-                       dims.jacobian_nonzeros, nullptr, nullptr, v.data());
+      nlp_->eval_jac_g(dims.variables, at.data(), false, dims.constraints, dims.jacobian_nonzeros,
+                       nullptr, nullptr, v.data());
       for (std::size_t e = 0; e < v.size(); ++e) {
         grad[static_cast<std::size_t>(c[e])] += lambda[static_cast<std::size_t>(r[e])] * v[e];
       }
@@ -139,7 +140,8 @@ TEST_F(NlpDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
       const auto gp = lagrangian_gradient(xp);
       const auto gm = lagrangian_gradient(xm);
       for (int i = 0; i < dims.variables; ++i) {
-        const double fd = (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
+        const double fd =
+            (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
         const double exact = dense[static_cast<std::size_t>(i * dims.variables + j)];
         ASSERT_NEAR(exact, fd, 2e-5 * std::max(1.0, std::abs(fd))) << "H(" << i << "," << j << ")";
       }
@@ -150,7 +152,7 @@ TEST_F(NlpDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
 TEST(VehicleModel, SteadyLeftTurnHasPositiveYawRateAndNegativeRoll) {
   const VehicleParameters p;
   const double speed = 15.0;
-  const double radius = 50.0;          // left curve: kappa = +1/50
+  const double radius = 50.0;  // left curve: kappa = +1/50
   const double yaw_rate = speed / radius;
   const double roll = steady_turn_roll(p, speed, yaw_rate);
   EXPECT_LT(roll, 0.0);
@@ -167,7 +169,7 @@ TEST(VehicleModel, SteadyLeftTurnHasPositiveYawRateAndNegativeRoll) {
 TEST(VehicleModel, UprightWithoutYawIsAnEquilibriumAndLeaningFallsFurther) {
   const VehicleParameters p;
   EXPECT_DOUBLE_EQ(roll_acceleration(p, 0.0, 0.0, 0.0, 20.0), 0.0);
-  EXPECT_GT(roll_acceleration(p, 0.0, 0.1, 0.0, 20.0), 0.0);   // leaning right falls right
+  EXPECT_GT(roll_acceleration(p, 0.0, 0.1, 0.0, 20.0), 0.0);  // leaning right falls right
   EXPECT_LT(roll_acceleration(p, 0.0, -0.1, 0.0, 20.0), 0.0);
 }
 
@@ -178,7 +180,7 @@ TEST(VehicleModel, SpaceDynamicsAreTimeDynamicsOverSpeed) {
   const double kappa = 0.01;
   space_dynamics(p, z, kappa, dx);
   const double dt_ds = (1.0 - 0.5 * kappa) / (20.0 * std::cos(0.02));
-  EXPECT_NEAR(dx[kSpeed], dt_ds * 1.0, 1e-12);       // du/ds = a_x dt/ds
+  EXPECT_NEAR(dx[kSpeed], dt_ds * 1.0, 1e-12);  // du/ds = a_x dt/ds
   EXPECT_NEAR(dx[kAccel], dt_ds * 2.0, 1e-12);
   EXPECT_NEAR(dx[kOffset], dt_ds * 20.0 * std::sin(0.02), 1e-12);
   EXPECT_NEAR(dx[kHeading], dt_ds * 0.3 - kappa, 1e-12);

@@ -54,9 +54,9 @@ void replay(benchmark::State& bench, bool warm) {
       if (!warm) planner.reset();
       const auto& plan = planner.plan(step.state, step.road);
       times.push_back(plan.solve_time * 1e3);
-      const bool comfortable = plan.status == PlanStatus::kOk &&
-                               *std::max_element(plan.envelope_excess.begin(),
-                                                 plan.envelope_excess.end()) < 1e-3;
+      const bool comfortable =
+          plan.status == PlanStatus::kOk &&
+          *std::max_element(plan.envelope_excess.begin(), plan.envelope_excess.end()) < 1e-3;
       if (comfortable) comfortable_times.push_back(plan.solve_time * 1e3);
       iterations.push_back(plan.iterations);
       degraded += plan.status != PlanStatus::kOk;

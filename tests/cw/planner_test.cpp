@@ -79,8 +79,8 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
   const double margin = o.planner.lane_margin;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double a_y = p.u[k] * p.omega_psi[k];
-    const double ellipse = std::pow(p.a_x[k] / o.friction.ax_max, 2) +
-                           std::pow(a_y / o.friction.ay_max, 2);
+    const double ellipse =
+        std::pow(p.a_x[k] / o.friction.ax_max, 2) + std::pow(a_y / o.friction.ay_max, 2);
     EXPECT_LE(ellipse, 1.0 + 1e-6) << "friction ellipse at node " << k;
     EXPECT_LE(envelope_use(o.rider, p.a_x[k], a_y), 1.0 + 1e-3) << "envelope at node " << k;
     EXPECT_LE(p.n[k], p.b_left[k] - margin + 1e-6) << "left lane limit at node " << k;
@@ -101,9 +101,9 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
   }
   // The time axis is the integral of dt/ds = (1 - n kappa) / (u cos alpha).
   for (std::size_t k = 0; k + 1 < p.size(); ++k) {
-    const double rate = 0.5 * ((1.0 - p.n[k] * p.kappa[k]) / (p.u[k] * std::cos(p.alpha[k])) +
-                               (1.0 - p.n[k + 1] * p.kappa[k + 1]) /
-                                   (p.u[k + 1] * std::cos(p.alpha[k + 1])));
+    const double rate =
+        0.5 * ((1.0 - p.n[k] * p.kappa[k]) / (p.u[k] * std::cos(p.alpha[k])) +
+               (1.0 - p.n[k + 1] * p.kappa[k + 1]) / (p.u[k + 1] * std::cos(p.alpha[k + 1])));
     EXPECT_NEAR(p.t[k + 1] - p.t[k], rate * (p.s[k + 1] - p.s[k]), 1e-9);
   }
   // Eq. 11: steady motion at the lane centre at the horizon's end.

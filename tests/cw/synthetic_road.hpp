@@ -24,7 +24,8 @@ struct Curve {
     if (d < 0.0) return 0.0;
     if (d < transition) return k * d / transition;
     if (d < transition + arc_length) return k;
-    if (d < 2.0 * transition + arc_length) return k * (2.0 * transition + arc_length - d) / transition;
+    if (d < 2.0 * transition + arc_length)
+      return k * (2.0 * transition + arc_length - d) / transition;
     return 0.0;
   }
 };

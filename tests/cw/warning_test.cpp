@@ -88,21 +88,20 @@ TEST_F(WarningBehaviour, RiderAlreadySlowingAsThePreviewIsNotWarned) {
   bool slowing_where_warned = false;
   for (const auto& step : steps) {
     EXPECT_EQ(step.warning.level, WarningLevel::kNone)
-        << "warned " << kCurveStart - step.s << " m before the curve at a_x "
-        << step.state.accel_x;
+        << "warned " << kCurveStart - step.s << " m before the curve at a_x " << step.state.accel_x;
     const double distance = kCurveStart - step.s;
-    if (distance < 60.0 && distance > 40.0 && step.state.accel_x < -1.0) slowing_where_warned = true;
+    if (distance < 60.0 && distance > 40.0 && step.state.accel_x < -1.0)
+      slowing_where_warned = true;
   }
   EXPECT_TRUE(slowing_where_warned) << "the rider should be braking 40-60 m before the curve";
 }
 
 // (c) The warned rider starts doing what the preview says: the warning clears within 1 s.
 TEST_F(WarningBehaviour, WarningClearsWithinOneSecondOnceTheRiderSlows) {
-  const auto steps =
-      ride(planner_, warning_, curve_ahead(), 0.0, kCurveStart, 25.0, 0.0,
-           Rider::kHoldsAcceleration, 0.1, [](const testing::ApproachStep& step) {
-             return step.warning.level != WarningLevel::kNone;
-           });
+  const auto steps = ride(planner_, warning_, curve_ahead(), 0.0, kCurveStart, 25.0, 0.0,
+                          Rider::kHoldsAcceleration, 0.1, [](const testing::ApproachStep& step) {
+                            return step.warning.level != WarningLevel::kNone;
+                          });
   if (std::getenv("ARAS_CW_PRINT")) print(steps);
   const auto* warned = first_warning(steps);
   ASSERT_NE(warned, nullptr);
@@ -122,8 +121,8 @@ TEST_F(WarningBehaviour, StraightRoadNeverWarns) {
   const SyntheticRoad straight;
   for (const double speed : {15.0, 30.0}) {
     planner_.reset();
-    const auto steps = ride(planner_, warning_, straight, 0.0, 150.0, speed, 0.0,
-                            Rider::kHoldsAcceleration, 0.2);
+    const auto steps =
+        ride(planner_, warning_, straight, 0.0, 150.0, speed, 0.0, Rider::kHoldsAcceleration, 0.2);
     for (const auto& step : steps) {
       EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "at " << speed << " m/s";
       EXPECT_DOUBLE_EQ(step.warning.distance_to_curve, -1.0);

@@ -60,7 +60,8 @@ TEST(Dbc, SyntaxErrorsNameTheLine) {
             "bad.dbc:4: byte order must be 0 or 1");
   EXPECT_EQ(dbc_error("BO_ 256 M: 8 X\n SG_ S : 0|8@1+ (1,0 [0|1] \"\" Y\n"),
             "bad.dbc:2: expected ')', found '['");
-  EXPECT_EQ(dbc_error("BO_ 3000 M: 8 X\n"), "bad.dbc:1: standard id above 0x7FF without the extended bit");
+  EXPECT_EQ(dbc_error("BO_ 3000 M: 8 X\n"),
+            "bad.dbc:1: standard id above 0x7FF without the extended bit");
   EXPECT_EQ(dbc_error("CM_ SG_ 999 S \"x\";\n"), "bad.dbc:1: no message with id 999");
   EXPECT_EQ(dbc_error("VERSION \"1\n"), "bad.dbc:1: unterminated string");
   EXPECT_THROW(load_dbc("/nonexistent.dbc"), DbcError);
@@ -242,9 +243,9 @@ TEST(Candump, ParsesAndFormatsEveryFrameKind) {
   EXPECT_TRUE(frame.fd && frame.brs && frame.esi);
   EXPECT_EQ(frame.length, 12);
   EXPECT_EQ(format_candump_line(frame), "(3.000000) can0 123##311223344556677889900AABB");
-  for (const char* bad : {"", "can0 123#00", "(x) can0 123#00", "(1) can0 12#00",
-                          "(1) can0 800#00", "(1) can0 123#0", "(1) can0 123#GG",
-                          "(1) can0 123#000102030405060708", "(1) can0 123"}) {
+  for (const char* bad :
+       {"", "can0 123#00", "(x) can0 123#00", "(1) can0 12#00", "(1) can0 800#00", "(1) can0 123#0",
+        "(1) can0 123#GG", "(1) can0 123#000102030405060708", "(1) can0 123"}) {
     EXPECT_FALSE(parse_candump_line(bad, frame, error)) << bad;
     EXPECT_FALSE(error.empty()) << bad;
   }

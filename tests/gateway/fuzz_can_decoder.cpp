@@ -33,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // As a raw frame: the first two bytes choose the identifier, the rest is payload.
   if (size >= 2) {
     CanFrame raw;
-    raw.id = (static_cast<std::uint32_t>(data[0]) | (static_cast<std::uint32_t>(data[1]) << 8)) & 0x7FF;
+    raw.id =
+        (static_cast<std::uint32_t>(data[0]) | (static_cast<std::uint32_t>(data[1]) << 8)) & 0x7FF;
     raw.length = static_cast<std::uint8_t>(std::min<std::size_t>(size - 2, 8));
     for (std::size_t i = 0; i < raw.length; ++i) raw.data[i] = data[2 + i];
     for (const DbcMessage& m : vehicle.messages) (void)decode_message(m, raw, decoded);

@@ -1,11 +1,12 @@
 // The shipped gateway mapping against the vehicle DBC: assembly, validity from status bits and
 // cycle times, transmit encoding, and configuration errors.
+#include "aras/gateway/mapping.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "aras/gateway/e2e.hpp"
-#include "aras/gateway/mapping.hpp"
 
 namespace aras::gateway {
 namespace {
@@ -25,7 +26,8 @@ GatewayMapping shipped() {
   return load_mapping(config, dbc());
 }
 
-std::vector<DecodedSignal> decoded(const std::string& message, const std::map<std::string, std::int64_t>& raw) {
+std::vector<DecodedSignal> decoded(const std::string& message,
+                                   const std::map<std::string, std::int64_t>& raw) {
   std::vector<DecodedSignal> out;
   for (const DbcSignal& s : dbc().message(message)->signals) {
     const auto found = raw.find(s.name);
@@ -39,9 +41,11 @@ TEST(GatewayMapping, AssemblesImuSamplesAndFlagsFaults) {
   const GatewayMapping mapping = shipped();
   SensorAssembler assembler(mapping);
   std::vector<TopicSample> samples;
-  assembler.on_frame(*dbc().message("IMU_Accel"), decoded("IMU_Accel", {{"IMU_AccelZ", 9810}}), 1.000, samples);
+  assembler.on_frame(*dbc().message("IMU_Accel"), decoded("IMU_Accel", {{"IMU_AccelZ", 9810}}),
+                     1.000, samples);
   EXPECT_TRUE(samples.empty()) << "IMU samples are published on IMU_Rates";
-  assembler.on_frame(*dbc().message("IMU_Rates"), decoded("IMU_Rates", {{"IMU_YawRate", 1500}}), 1.005, samples);
+  assembler.on_frame(*dbc().message("IMU_Rates"), decoded("IMU_Rates", {{"IMU_YawRate", 1500}}),
+                     1.005, samples);
   ASSERT_EQ(samples.size(), 1u);
   EXPECT_EQ(samples[0].mapping->topic, "aras/sensor/imu");
   EXPECT_DOUBLE_EQ(samples[0].values.at("yaw_rate"), 0.15);
@@ -49,7 +53,8 @@ TEST(GatewayMapping, AssemblesImuSamplesAndFlagsFaults) {
   EXPECT_TRUE(samples[0].validity.at("rates_valid"));
   EXPECT_TRUE(samples[0].validity.at("accel_valid"));
   samples.clear();
-  assembler.on_frame(*dbc().message("IMU_Rates"), decoded("IMU_Rates", {{"IMU_RatesStatus", 1}}), 1.010, samples);
+  assembler.on_frame(*dbc().message("IMU_Rates"), decoded("IMU_Rates", {{"IMU_RatesStatus", 1}}),
+                     1.010, samples);
   EXPECT_FALSE(samples[0].validity.at("rates_valid")) << "status bit 0: sensor fault";
   samples.clear();
   // IMU_Accel last seen at 1.000 s; its cycle is 10 ms: overdue after 25 ms.
@@ -110,7 +115,8 @@ TEST(GatewayMapping, ConfigurationErrorsNameFileAndKey) {
     return changed;
   };
   EXPECT_EQ(error_of(replace("IMU_Rates.IMU_YawRate", "IMU_Rates.IMU_Yaw")),
-            "gateway.yaml: receive.aras/sensor/imu.fields.yaw_rate: message IMU_Rates has no signal 'IMU_Yaw'");
+            "gateway.yaml: receive.aras/sensor/imu.fields.yaw_rate: message IMU_Rates has no "
+            "signal 'IMU_Yaw'");
   EXPECT_EQ(error_of(replace("publish_on: RADAR_Target", "publish_on: LIDAR")),
             "gateway.yaml: receive.aras/sensor/radar.publish_on: no message 'LIDAR' in the DBC");
 }

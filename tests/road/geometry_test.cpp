@@ -1,12 +1,13 @@
 // Reference-line geometry against closed forms and against numerical integration of the
 // heading; heading and curvature against finite differences; continuity on every shared road.
+#include "aras/road/geometry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "aras/road/fresnel.hpp"
-#include "aras/road/geometry.hpp"
 
 namespace aras::road {
 namespace {
@@ -73,9 +74,9 @@ TEST(Geometry, LineAndArcClosedForms) {
 
 TEST(Geometry, SpiralsMatchIntegratedHeading) {
   // From zero, non-zero start, curvature crossing zero, curvStart = curvEnd, and very gentle.
-  for (const Geometry& g : {spiral(0.0, 0.02, 80.0), spiral(0.025, 0.0125, 100.0),
-                            spiral(-0.01, 0.02, 60.0), spiral(0.01, 0.01, 50.0),
-                            spiral(0.007, 0.0070001, 200.0)}) {
+  for (const Geometry& g :
+       {spiral(0.0, 0.02, 80.0), spiral(0.025, 0.0125, 100.0), spiral(-0.01, 0.02, 60.0),
+        spiral(0.01, 0.01, 50.0), spiral(0.007, 0.0070001, 200.0)}) {
     for (const double ds : {0.0, 13.0, g.length / 2, g.length}) {
       double x, y;
       integrate_spiral(g, ds, x, y);

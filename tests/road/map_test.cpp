@@ -18,9 +18,11 @@ std::string road_xml(const std::string& planview_shape, const std::string& lanes
                      const std::string& attributes = "length=\"100\" id=\"7\" junction=\"-1\"",
                      const std::string& extra = "") {
   return "<?xml version=\"1.0\"?><OpenDRIVE><header revMajor=\"1\" revMinor=\"6\"/>"
-         "<road " + attributes + ">" + extra + "<planView><geometry s=\"0\" x=\"0\" y=\"0\" "
-         "hdg=\"0\" length=\"100\">" + planview_shape + "</geometry></planView><lanes>" + lanes +
-         "</lanes></road></OpenDRIVE>";
+         "<road " +
+         attributes + ">" + extra +
+         "<planView><geometry s=\"0\" x=\"0\" y=\"0\" "
+         "hdg=\"0\" length=\"100\">" +
+         planview_shape + "</geometry></planView><lanes>" + lanes + "</lanes></road></OpenDRIVE>";
 }
 
 const std::string kOneLane =
@@ -160,7 +162,8 @@ TEST(RoadAhead, ChainsThroughTown07Junctions) {
         // Consecutive samples 1 m apart along the lane: close in space, heading smooth (the
         // tightest junction turns of Town07 have lane radii near 2 m).
         EXPECT_LT(std::hypot(s.x - p.x, s.y - p.y), 1.05) << "road " << s.road->id;
-        EXPECT_LT(std::abs(wrap_angle(s.hdg - p.hdg)), 0.6) << "road " << s.road->id;  // radius >= 2 m
+        EXPECT_LT(std::abs(wrap_angle(s.hdg - p.hdg)), 0.6)
+            << "road " << s.road->id;  // radius >= 2 m
       }
     }
     if (entered_junction && visited.size() >= 3) ++chains_through_junctions;

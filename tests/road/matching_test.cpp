@@ -25,7 +25,8 @@ TEST(MapMatching, NoisyDriveAlongAWindingRoadStaysOnItsLane) {
   std::mt19937 rng(3);
   std::normal_distribution<double> position(0.0, 0.4), heading(0.0, 0.03);
   for (const AheadSample& t : truth.samples) {
-    const MapMatch m = matcher.match(t.x + position(rng), t.y + position(rng), t.hdg + heading(rng));
+    const MapMatch m =
+        matcher.match(t.x + position(rng), t.y + position(rng), t.hdg + heading(rng));
     ASSERT_TRUE(m.valid) << "at distance " << t.distance;
     EXPECT_EQ(m.lane, -1);
     EXPECT_NEAR(m.s, t.s, 1.5) << "at distance " << t.distance;
@@ -42,11 +43,17 @@ Map parallel_roads() {
       "<OpenDRIVE><header/>"
       "<road length=\"600\" id=\"A\" junction=\"-1\"><planView><geometry s=\"0\" x=\"0\" y=\"0\" "
       "hdg=\"0\" length=\"600\"><line/></geometry></planView><lanes><laneSection s=\"0\">"
-      "<left><lane id=\"1\" type=\"driving\">" + lane + "</lane></left>"
-      "<right><lane id=\"-1\" type=\"driving\">" + lane + "</lane></right></laneSection></lanes></road>"
+      "<left><lane id=\"1\" type=\"driving\">" +
+      lane +
+      "</lane></left>"
+      "<right><lane id=\"-1\" type=\"driving\">" +
+      lane +
+      "</lane></right></laneSection></lanes></road>"
       "<road length=\"600\" id=\"B\" junction=\"-1\"><planView><geometry s=\"0\" x=\"0\" y=\"-5\" "
       "hdg=\"0\" length=\"600\"><line/></geometry></planView><lanes><laneSection s=\"0\">"
-      "<right><lane id=\"-1\" type=\"driving\">" + lane + "</lane></right></laneSection></lanes></road>"
+      "<right><lane id=\"-1\" type=\"driving\">" +
+      lane +
+      "</lane></right></laneSection></lanes></road>"
       "</OpenDRIVE>";
   return parse_opendrive(xml, "parallel.xodr");
 }

@@ -14,10 +14,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     const double value = std::atof(argv[i + 1]);
-    if (arg == "--x") x = value;
-    else if (arg == "--y") y = value;
-    else if (arg == "--yaw") yaw = value;
-    else if (arg == "--speed") speed = value;
+    if (arg == "--x")
+      x = value;
+    else if (arg == "--y")
+      y = value;
+    else if (arg == "--yaw")
+      yaw = value;
+    else if (arg == "--speed")
+      speed = value;
     else {
       std::fprintf(stderr, "state_feeder: unknown argument %s\n", arg.c_str());
       return 2;
@@ -33,8 +37,9 @@ int main(int argc, char** argv) {
     state.yaw(yaw);
     state.speed(speed);
     node.every(0.01, [&] {
-      const double d = speed * aras::runtime::ns_to_s(
-                                   static_cast<std::int64_t>(aras::runtime::monotonic_ns() - start));
+      const double d =
+          speed *
+          aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns() - start));
       state.header().stamp_ns(0);
       state.x(x + d * std::cos(yaw));
       state.y(y + d * std::sin(yaw));

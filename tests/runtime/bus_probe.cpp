@@ -48,7 +48,8 @@ int run(int argc, char** argv) {
     sample.rates_valid(true);
     sample.accel_valid(true);
     node.every(1.0 / rate, [&] {
-      const double t = aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+      const double t =
+          aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
       sample.header().stamp_ns(0);
       sample.yaw_rate(0.2 * std::sin(t));
       sample.accel_z(9.81);

@@ -1,9 +1,10 @@
+#include "aras/runtime/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 
-#include "aras/runtime/config.hpp"
 #include "aras/runtime/node.hpp"
 
 namespace aras::runtime {
@@ -74,7 +75,9 @@ TEST(Config, UnknownKeyIsRejectedWithItsPath) {
 
 TEST(Config, ChoiceAndFlag) {
   const auto config = ConfigNode::from_string("profile: daring\nwarm: yes\n", "cw.yaml");
-  EXPECT_EQ(error_of([&] { config.choice("profile", {"novice", "normal", "expert"}); }),
+  EXPECT_EQ(error_of([&] {
+              config.choice("profile", {"novice", "normal", "expert"});
+            }),
             "cw.yaml: profile: 'daring' is not one of novice, normal, expert");
   EXPECT_EQ(error_of([&] { config.flag_or("warm", false); }),
             "cw.yaml: warm: 'yes' is not true or false");

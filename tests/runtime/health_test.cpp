@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "aras/runtime/health.hpp"
+
+#include <gtest/gtest.h>
 
 namespace aras::runtime {
 namespace {

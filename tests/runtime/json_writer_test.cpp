@@ -1,8 +1,8 @@
+#include "aras/runtime/json_writer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "aras/runtime/json_writer.hpp"
 
 namespace aras::runtime {
 namespace {
@@ -37,9 +37,7 @@ TEST(JsonWriter, NonFiniteIsNullAndDoublesRoundTrip) {
   EXPECT_EQ(out.str(), "[null,null,0.1,1e-07]");
 }
 
-TEST(JsonWriter, EscapesStrings) {
-  EXPECT_EQ(json_quote("a\"b\\c\n\x01"), R"("a\"b\\c\n\u0001")");
-}
+TEST(JsonWriter, EscapesStrings) { EXPECT_EQ(json_quote("a\"b\\c\n\x01"), R"("a\"b\\c\n\u0001")"); }
 
 TEST(JsonWriter, FieldWithStringLiteralIsAString) {
   JsonWriter out;

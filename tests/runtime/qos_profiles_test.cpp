@@ -1,5 +1,7 @@
 // The shipped default profile file against the bus table: every topic has a writer and a reader
 // profile of its QoS class, and the participant can only talk over loopback.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <gtest/gtest.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -7,8 +9,6 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "aras/runtime/bus.hpp"
 #include "aras/runtime/node.hpp"
@@ -89,8 +89,8 @@ TEST_F(QosProfiles, DefaultParticipantIsLoopbackOnly) {
   bool has_shm = false;
   bool has_udp = false;
   for (const auto& transport : qos.transport().user_transports) {
-    if (auto udp =
-            std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+            transport)) {
       has_udp = true;
       EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
     } else if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "aras/topic/rate_meter.hpp"
+
+#include <gtest/gtest.h>
 
 namespace aras::topic {
 namespace {

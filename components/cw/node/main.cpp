@@ -155,8 +155,8 @@ int run(int argc, char** argv) {
   aras::msg::PreviewManoeuvre preview;
   aras::msg::Warning warning_sample;
   node.every(period, [&] {
-    const double now = aras::runtime::ns_to_s(
-        static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
+    const double now =
+        aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
     std::string why;
     if (!have_state || !state_input.fresh()) {
       why = "aras/state/vehicle: " + state_input.status().reason;
@@ -179,7 +179,8 @@ int run(int argc, char** argv) {
 
     const std::uint64_t stamp = state.header().stamp_ns();
     if (ridden_stamp != 0 && stamp > ridden_stamp) {
-      ridden += state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - ridden_stamp));
+      ridden +=
+          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - ridden_stamp));
     }
     ridden_stamp = stamp;
     road_ahead.s = ridden;
@@ -187,8 +188,8 @@ int run(int argc, char** argv) {
     const std::uint64_t road_stamp = road.header().stamp_ns();
     if (road_stamp != 0 && stamp > road_stamp) {
       road_ahead.offset = std::clamp(
-          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - road_stamp)), 0.0,
-          0.5 * road_ahead.length());
+          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - road_stamp)),
+          0.0, 0.5 * road_ahead.length());
       if (road_ahead.distance_to_next_curve > 0.0) {
         road_ahead.distance_to_next_curve =
             std::max(0.0, road_ahead.distance_to_next_curve - road_ahead.offset);
@@ -205,10 +206,9 @@ int run(int argc, char** argv) {
     if (plan.status == aras::cw::PlanStatus::kOk) {
       node.set_health(HealthState::kOk, "");
     } else {
-      node.set_health(HealthState::kDegraded,
-                      plan.status == aras::cw::PlanStatus::kDegraded
-                          ? "solver overran or failed: last plan shifted"
-                          : "no valid preview manoeuvre");
+      node.set_health(HealthState::kDegraded, plan.status == aras::cw::PlanStatus::kDegraded
+                                                  ? "solver overran or failed: last plan shifted"
+                                                  : "no valid preview manoeuvre");
     }
   });
   return node.spin();

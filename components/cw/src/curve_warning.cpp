@@ -114,8 +114,7 @@ WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
       }
     }
   }
-  d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1)
-                                               : -1.0;
+  d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1) : -1.0;
   if (excess > options_.imminent_excess) {
     d.reason = "the preview must leave the rider's envelope";
   } else if (d.level != WarningLevel::kNone) {
@@ -124,16 +123,15 @@ WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
   return d;
 }
 
-const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan,
-                                            double speed, const RoadAhead& road) {
-  const WarningLevel previous = decision_.level == WarningLevel::kUnavailable
-                                    ? WarningLevel::kNone
-                                    : decision_.level;
+const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan, double speed,
+                                            const RoadAhead& road) {
+  const WarningLevel previous =
+      decision_.level == WarningLevel::kUnavailable ? WarningLevel::kNone : decision_.level;
   if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
     if (first_failure_at_ < 0.0) first_failure_at_ = now;
     if (now - first_failure_at_ >= options_.unavailable_after) {
-      return unavailable(now, "no valid preview manoeuvre for " +
-                                  std::to_string(now - first_failure_at_) + " s");
+      return unavailable(
+          now, "no valid preview manoeuvre for " + std::to_string(now - first_failure_at_) + " s");
     }
     decision_.reason = "preview failed: level held";
     return decision_;  // hold: a solver failure must not clear a warning

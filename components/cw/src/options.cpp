@@ -25,9 +25,9 @@ FrictionLimits load_friction(const ConfigNode& f) {
 }
 
 RiderProfile load_rider_profile(const std::string& name_or_file, const std::string& profiles_dir) {
-  const bool is_path = name_or_file.find('/') != std::string::npos ||
-                       (name_or_file.size() > 5 &&
-                        name_or_file.compare(name_or_file.size() - 5, 5, ".yaml") == 0);
+  const bool is_path =
+      name_or_file.find('/') != std::string::npos ||
+      (name_or_file.size() > 5 && name_or_file.compare(name_or_file.size() - 5, 5, ".yaml") == 0);
   const std::string file = is_path ? name_or_file : profiles_dir + "/" + name_or_file + ".yaml";
   const ConfigNode profile = ConfigNode::load_file(file);
   RiderProfile rider;
@@ -72,8 +72,8 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   o.rider = load_rider_profile(config.text("rider_profile"), profiles_dir);
   if (o.rider.ax_brake_max > o.friction.ax_max || o.rider.ax_accel_max > o.friction.ax_max ||
       o.rider.ay_max > o.friction.ay_max) {
-    throw ConfigError(config.where("rider_profile") + ": the rider envelope of '" +
-                      o.rider.name + "' exceeds the friction limits");
+    throw ConfigError(config.where("rider_profile") + ": the rider envelope of '" + o.rider.name +
+                      "' exceeds the friction limits");
   }
 
   const ConfigNode warning = config.child("warning");

@@ -1,9 +1,8 @@
 #include "preview_nlp.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace aras::cw::detail {
@@ -151,7 +150,8 @@ bool PreviewNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
   if (new_x) evaluate_stages(x);
   obj_value = 0.0;
   for (int k = 0; k < dims_.nodes; ++k) {
-    obj_value += trapezoid_weight(k) * stage_values_[static_cast<std::size_t>(k * kStageOutputs + kOutCost)];
+    obj_value +=
+        trapezoid_weight(k) * stage_values_[static_cast<std::size_t>(k * kStageOutputs + kOutCost)];
   }
   return true;
 }
@@ -161,8 +161,7 @@ bool PreviewNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
   if (new_x) evaluate_stages(x);
   for (int k = 0; k < dims_.nodes; ++k) {
     const double weight = trapezoid_weight(k);
-    const double* row =
-        stage_jacobians_.data() + (k * kStageOutputs + kOutCost) * kNodeVariables;
+    const double* row = stage_jacobians_.data() + (k * kStageOutputs + kOutCost) * kNodeVariables;
     for (int j = 0; j < kNodeVariables; ++j) grad_f[k * kNodeVariables + j] = weight * row[j];
   }
   return true;
@@ -308,8 +307,7 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
 bool PreviewNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number,
                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                       const Ipopt::IpoptData*,
-                                       Ipopt::IpoptCalculatedQuantities*) {
+                                       const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   return std::chrono::steady_clock::now() < deadline_;
 }
 

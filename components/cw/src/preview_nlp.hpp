@@ -7,10 +7,9 @@
 // constraints (4 envelope sides, friction ellipse, each <= 1 + envelope excess) of each node.
 #pragma once
 
+#include <IpTNLP.hpp>
 #include <chrono>
 #include <vector>
-
-#include <IpTNLP.hpp>
 
 #include "stage.hpp"
 
@@ -22,9 +21,9 @@ namespace aras::cw::detail {
 struct StageSparsity {
   bool jacobian[kStageOutputs][kNodeVariables] = {};
   bool hessian[kNodeVariables][kNodeVariables] = {};  // lower triangle used
-  int defect_row_nonzeros[kNodeStates] = {};  // per defect row, for one of its two nodes
+  int defect_row_nonzeros[kNodeStates] = {};          // per defect row, for one of its two nodes
   int path_row_nonzeros[kPathConstraints] = {};
-  int hessian_nonzeros = 0;                           // per node
+  int hessian_nonzeros = 0;  // per node
 
   explicit StageSparsity(const StageParameters& stage);
 };
@@ -42,9 +41,9 @@ struct NlpDimensions {
 // Everything one solve needs besides the starting point.
 struct NlpData {
   const StageParameters* stage = nullptr;
-  double ds = 1.0;                    // node spacing [m]
-  std::vector<double> kappa;          // per node [1/m]
-  std::vector<double> lower, upper;   // variable bounds, per variable
+  double ds = 1.0;                   // node spacing [m]
+  std::vector<double> kappa;         // per node [1/m]
+  std::vector<double> lower, upper;  // variable bounds, per variable
 };
 
 // Primal-dual point: the starting point before a solve, the solution after it.
@@ -76,8 +75,8 @@ class PreviewNlp : public Ipopt::TNLP {
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
                        Ipopt::Number* g_l, Ipopt::Number* g_u) override;
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
-                          bool init_lambda, Ipopt::Number* lambda) override;
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
               Ipopt::Number& obj_value) override;
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
@@ -88,9 +87,8 @@ class PreviewNlp : public Ipopt::TNLP {
                   Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
                   Ipopt::Number* values) override;
   bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
-              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda,
-              Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
-              Ipopt::Number* values) override;
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,

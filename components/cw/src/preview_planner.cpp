@@ -1,11 +1,10 @@
 #include "aras/cw/preview_planner.hpp"
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 
 #include "preview_nlp.hpp"
 
@@ -139,8 +138,8 @@ struct PreviewPlanner::Impl {
     // Eq. 3: the initial state is the measured one (clamped into the outer bounds).
     double* lo0 = data.lower.data();
     double* hi0 = data.upper.data();
-    const double initial[kNodeStates] = {state.roll_rate, state.roll,  state.yaw_rate,
-                                         state.yaw_accel, state.speed, state.accel_x,
+    const double initial[kNodeStates] = {state.roll_rate, state.roll,   state.yaw_rate,
+                                         state.yaw_accel, state.speed,  state.accel_x,
                                          state.offset,    state.heading};
     for (int i = 0; i < kNodeStates; ++i) {
       lo0[i] = hi0[i] = std::clamp(initial[i], lo0[i], hi0[i]);
@@ -205,8 +204,7 @@ struct PreviewPlanner::Impl {
         for (int j = 0; j < width; ++j) {
           const auto a = static_cast<std::size_t>(offset + i0 * width + j);
           const auto b = static_cast<std::size_t>(offset + i1 * width + j);
-          to[static_cast<std::size_t>(offset + k * width + j)] =
-              from[a] + f * (from[b] - from[a]);
+          to[static_cast<std::size_t>(offset + k * width + j)] = from[a] + f * (from[b] - from[a]);
         }
       }
     };
@@ -243,10 +241,10 @@ struct PreviewPlanner::Impl {
       result.alpha[i] = z[kHeading];
       result.kappa[i] = data.kappa[i];
       result.envelope_excess[i] = z[kEnvelopeExcess];
-      result.b_left[i] = data.upper[static_cast<std::size_t>(k * kNodeVariables + kOffset)] +
-                         options.lane_margin;
-      result.b_right[i] = data.lower[static_cast<std::size_t>(k * kNodeVariables + kOffset)] -
-                          options.lane_margin;
+      result.b_left[i] =
+          data.upper[static_cast<std::size_t>(k * kNodeVariables + kOffset)] + options.lane_margin;
+      result.b_right[i] =
+          data.lower[static_cast<std::size_t>(k * kNodeVariables + kOffset)] - options.lane_margin;
     }
     result.cost = point.objective;
   }
@@ -254,8 +252,7 @@ struct PreviewPlanner::Impl {
   const PreviewManoeuvre& plan(const VehicleState& state, const RoadAhead& road) {
     const auto started = std::chrono::steady_clock::now();
     const double horizon =
-        std::min(std::max(options.min_horizon, options.horizon_time * state.speed),
-                 road.length());
+        std::min(std::max(options.min_horizon, options.horizon_time * state.speed), road.length());
     result.iterations = 0;
     if (road.kappa.size() < 2 || horizon < 0.5 * options.min_horizon ||
         road.b_left.size() != road.kappa.size() || road.b_right.size() != road.kappa.size()) {
@@ -285,9 +282,8 @@ struct PreviewPlanner::Impl {
     used = true;
     if (auto stats = app.Statistics(); IsValid(stats)) result.iterations = stats->IterationCount();
 
-    const bool converged =
-        nlp->solution_valid() &&
-        (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level);
+    const bool converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
+                                                     status == Ipopt::Solved_To_Acceptable_Level);
     if (converged || nlp->iterate_usable()) {
       warm = GridPoint{nlp->point(), road.s, ds, true};
     }
@@ -360,9 +356,7 @@ void PreviewPlanner::reset() {
   impl_->warm.valid = false;
 }
 
-void PreviewPlanner::set_max_solve_time(double seconds) {
-  impl_->options.max_solve_time = seconds;
-}
+void PreviewPlanner::set_max_solve_time(double seconds) { impl_->options.max_solve_time = seconds; }
 
 const PlannerOptions& PreviewPlanner::options() const { return impl_->options; }
 const RiderProfile& PreviewPlanner::rider() const { return impl_->stage.rider; }

@@ -12,9 +12,9 @@
 namespace aras::cw::detail {
 
 // Layout of the stage outputs.
-inline constexpr int kOutDynamics = 0;                        // 8 values: dx/ds
-inline constexpr int kOutCost = kNodeStates;                  // running cost per metre [s/m]
-inline constexpr int kOutEnvelope = kOutCost + 1;             // 4 diamond sides, <= 1
+inline constexpr int kOutDynamics = 0;                              // 8 values: dx/ds
+inline constexpr int kOutCost = kNodeStates;                        // running cost per metre [s/m]
+inline constexpr int kOutEnvelope = kOutCost + 1;                   // 4 diamond sides, <= 1
 inline constexpr int kOutFriction = kOutEnvelope + kEnvelopeSides;  // ellipse, <= 1
 inline constexpr int kStageOutputs = kOutFriction + 1;
 inline constexpr int kPathConstraints = kEnvelopeSides + 1;

@@ -19,8 +19,8 @@
 #include "aras/road/map.hpp"
 #include "aras/road/road_ahead.hpp"
 #include "aras/runtime/json_writer.hpp"
-#include "aras/runtime/statistics.hpp"
 #include "aras/runtime/paths.hpp"
+#include "aras/runtime/statistics.hpp"
 
 namespace {
 
@@ -70,25 +70,40 @@ Arguments parse(int argc, char** argv) {
     }
     if (i + 1 >= argc) throw UsageError(flag + ": missing value");
     const std::string value = argv[++i];
-    if (flag == "--road") a.road_file = value;
-    else if (flag == "--road-id") a.road_id = value;
-    else if (flag == "--s0") a.s0 = number(flag, value);
-    else if (flag == "--speed") a.speed = number(flag, value);
-    else if (flag == "--ax") a.ax = number(flag, value);
-    else if (flag == "--n") a.n = number(flag, value);
-    else if (flag == "--alpha") a.alpha = number(flag, value);
-    else if (flag == "--roll") a.roll = number(flag, value);
-    else if (flag == "--yaw-rate") a.yaw_rate = number(flag, value);
-    else if (flag == "--profile") a.profile = value;
-    else if (flag == "--approach") a.approach = number(flag, value);
-    else if (flag == "--step") a.step = number(flag, value);
-    else if (flag == "--config") a.config = value;
-    else throw UsageError("unknown option " + flag);
+    if (flag == "--road")
+      a.road_file = value;
+    else if (flag == "--road-id")
+      a.road_id = value;
+    else if (flag == "--s0")
+      a.s0 = number(flag, value);
+    else if (flag == "--speed")
+      a.speed = number(flag, value);
+    else if (flag == "--ax")
+      a.ax = number(flag, value);
+    else if (flag == "--n")
+      a.n = number(flag, value);
+    else if (flag == "--alpha")
+      a.alpha = number(flag, value);
+    else if (flag == "--roll")
+      a.roll = number(flag, value);
+    else if (flag == "--yaw-rate")
+      a.yaw_rate = number(flag, value);
+    else if (flag == "--profile")
+      a.profile = value;
+    else if (flag == "--approach")
+      a.approach = number(flag, value);
+    else if (flag == "--step")
+      a.step = number(flag, value);
+    else if (flag == "--config")
+      a.config = value;
+    else
+      throw UsageError("unknown option " + flag);
   }
   if (a.road_file.empty()) throw UsageError("--road FILE.xodr is required");
   if (!a.s0) throw UsageError("--s0 is required");
   if (!a.speed) throw UsageError("--speed is required");
-  if (*a.speed <= 0.0) throw UsageError("--speed: must be positive, got " + std::to_string(*a.speed));
+  if (*a.speed <= 0.0)
+    throw UsageError("--speed: must be positive, got " + std::to_string(*a.speed));
   if (a.approach.has_value() != a.step.has_value()) {
     throw UsageError("--approach and --step go together");
   }
@@ -208,10 +223,12 @@ int run(int argc, char** argv) {
   if (args.profile) options.rider = aras::cw::load_rider_profile(*args.profile, dir + "profiles");
   if (options.rider.ax_brake_max > options.friction.ax_max ||
       options.rider.ay_max > options.friction.ay_max) {
-    throw UsageError("--profile: the envelope of '" + options.rider.name + "' exceeds the friction limits");
+    throw UsageError("--profile: the envelope of '" + options.rider.name +
+                     "' exceeds the friction limits");
   }
 
-  aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider, options.friction);
+  aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
+                                   options.friction);
   aras::cw::CurveWarning warning(options.warning);
 
   const aras::road::LanePosition start{&road, aras::road::default_lane(road, *args.s0), *args.s0};
@@ -249,9 +266,9 @@ int run(int argc, char** argv) {
     state.heading = args.alpha;
     const double kappa = ahead.samples.empty() ? 0.0 : ahead.samples.front().kappa;
     state.yaw_rate = (k == 0 && args.yaw_rate) ? *args.yaw_rate : state.speed * kappa;
-    state.roll = (k == 0 && args.roll) ? *args.roll
-                                       : aras::cw::steady_turn_roll(options.vehicle, state.speed,
-                                                                    state.yaw_rate);
+    state.roll = (k == 0 && args.roll)
+                     ? *args.roll
+                     : aras::cw::steady_turn_roll(options.vehicle, state.speed, state.yaw_rate);
     if (k > 0) time += 2.0 * step / (previous_speed + state.speed);
     previous_speed = state.speed;
 
@@ -266,10 +283,11 @@ int run(int argc, char** argv) {
       write_plan(out, options, plan, decision);
       std::printf("%s\n", out.str().c_str());
     } else {
-      const auto lowest = plan.size() ? std::min_element(plan.u.begin(), plan.u.end()) - plan.u.begin() : 0;
+      const auto lowest =
+          plan.size() ? std::min_element(plan.u.begin(), plan.u.end()) - plan.u.begin() : 0;
       if (k == 0) {
-        std::printf("%8s %8s %8s %10s %10s %12s  %s\n", "s [m]", "u [m/s]", "to curve", "min u plan",
-                    "at s [m]", "j0 [m/s^3]", "warning");
+        std::printf("%8s %8s %8s %10s %10s %12s  %s\n", "s [m]", "u [m/s]", "to curve",
+                    "min u plan", "at s [m]", "j0 [m/s^3]", "warning");
       }
       char to_curve[16] = "       -";
       if (decision.distance_to_curve >= 0.0) {
@@ -278,8 +296,8 @@ int run(int argc, char** argv) {
       std::printf("%8.1f %8.2f %s %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)\n",
                   *args.s0 + travelled, state.speed, to_curve,
                   plan.size() ? plan.u[static_cast<std::size_t>(lowest)] : 0.0,
-                  plan.size() ? plan.s[static_cast<std::size_t>(lowest)] : 0.0, decision.initial_jerk,
-                  to_string(decision.level),
+                  plan.size() ? plan.s[static_cast<std::size_t>(lowest)] : 0.0,
+                  decision.initial_jerk, to_string(decision.level),
                   plan.status == aras::cw::PlanStatus::kOk ? "ok" : "degraded/failed",
                   plan.iterations, plan.solve_time * 1e3);
     }
@@ -297,9 +315,11 @@ int run(int argc, char** argv) {
       out.end_object();
       std::printf("%s\n", out.str().c_str());
     } else {
-      std::printf("%zu plans: solve median %.1f ms, p99 %.1f ms, max %.1f ms; iterations median %.0f, max %.0f\n",
-                  plans, percentile(solve_ms, 0.5), percentile(solve_ms, 0.99),
-                  percentile(solve_ms, 1.0), percentile(iterations, 0.5), percentile(iterations, 1.0));
+      std::printf(
+          "%zu plans: solve median %.1f ms, p99 %.1f ms, max %.1f ms; iterations median %.0f, max "
+          "%.0f\n",
+          plans, percentile(solve_ms, 0.5), percentile(solve_ms, 0.99), percentile(solve_ms, 1.0),
+          percentile(iterations, 0.5), percentile(iterations, 1.0));
     }
   }
   return 0;

@@ -18,10 +18,18 @@ void fresnel_series(double x, double& c, double& s) {
   for (int k = 0; k < 60; ++k) {
     const double contribution = term / (2 * k + 1);
     switch (k % 4) {
-      case 0: c += contribution; break;
-      case 1: s += contribution; break;
-      case 2: c -= contribution; break;
-      case 3: s -= contribution; break;
+      case 0:
+        c += contribution;
+        break;
+      case 1:
+        s += contribution;
+        break;
+      case 2:
+        c -= contribution;
+        break;
+      case 3:
+        s -= contribution;
+        break;
     }
     if (std::abs(contribution) < 1e-17 * (std::abs(c) + std::abs(s))) break;
     term *= half_pi_x2 / (k + 1);

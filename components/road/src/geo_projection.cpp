@@ -1,8 +1,8 @@
 #include "aras/road/geo_projection.hpp"
 
-#include <cmath>
-
 #include <proj.h>
+
+#include <cmath>
 
 namespace aras::road {
 

@@ -189,8 +189,8 @@ void widths_to(const Road& road, double s, int id, Offset& inner, Offset& own) {
   const std::vector<Lane>& side = id > 0 ? section.left : section.right;
   const std::size_t count = static_cast<std::size_t>(std::abs(id));
   if (count > side.size()) {
-    throw MapError("road " + road.id + ": no lane " + std::to_string(id) + " at s = " +
-                   std::to_string(s));
+    throw MapError("road " + road.id + ": no lane " + std::to_string(id) +
+                   " at s = " + std::to_string(s));
   }
   inner = {};
   for (std::size_t i = 0; i + 1 < count; ++i) {
@@ -245,8 +245,8 @@ OffsetPose offset_pose(const Road& road, double s, const Offset& offset) {
   out.pose.hdg = r.hdg + std::atan2(b, a);
   out.arc_per_s = std::sqrt(a * a + b * b);
   // P' = a T + b N, P'' = (-2 t' k - t k') T + (k a + t'') N.
-  const double cross = a * (r.kappa * a + offset.ddt) - b * (-2.0 * offset.dt * r.kappa -
-                                                              offset.t * r.dkappa);
+  const double cross =
+      a * (r.kappa * a + offset.ddt) - b * (-2.0 * offset.dt * r.kappa - offset.t * r.dkappa);
   out.pose.kappa = out.arc_per_s > 0.0 ? cross / std::pow(out.arc_per_s, 3) : 0.0;
   return out;
 }

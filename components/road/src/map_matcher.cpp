@@ -32,8 +32,8 @@ MapMatcher::MapMatcher(const Map& map, const MatchOptions& options)
 }
 
 // Exact projection onto the road's reference line near s_guess, then the lane containing it.
-MapMatch MapMatcher::candidate(const Road& road, double s_guess, double x, double y,
-                               double heading, int preferred_lane) const {
+MapMatch MapMatcher::candidate(const Road& road, double s_guess, double x, double y, double heading,
+                               int preferred_lane) const {
   double s = s_guess;
   for (int i = 0; i < 20; ++i) {
     const Pose r = reference_pose(road, s);

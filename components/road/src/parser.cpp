@@ -1,13 +1,12 @@
 // OpenDRIVE XML to Map (pugixml). Every required attribute is checked and every number must be
 // finite, so that malformed files fail here with the road and element named, never later.
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-
 #include <pugixml.hpp>
+#include <sstream>
 
 #include "aras/road/map.hpp"
 
@@ -15,8 +14,8 @@ namespace aras::road {
 
 namespace {
 
-constexpr double kMaxLength = 1e6;       // longest plausible road or geometry [m]
-constexpr double kMaxCoordinate = 1e8;   // farthest plausible map coordinate [m]
+constexpr double kMaxLength = 1e6;      // longest plausible road or geometry [m]
+constexpr double kMaxCoordinate = 1e8;  // farthest plausible map coordinate [m]
 
 // Where we are in the file, for messages: "file: road 12: planView geometry 3".
 struct Context {
@@ -229,11 +228,13 @@ Road road(const Context& file, const pugi::xml_node& node) {
     ls.s = number(sctx, section, "s");
     for (const auto& l : section.child("left").children("lane")) {
       ls.left.push_back(lane(sctx, l));
-      if (ls.left.back().id <= 0) sctx.fail("left lane with id " + std::to_string(ls.left.back().id));
+      if (ls.left.back().id <= 0)
+        sctx.fail("left lane with id " + std::to_string(ls.left.back().id));
     }
     for (const auto& l : section.child("right").children("lane")) {
       ls.right.push_back(lane(sctx, l));
-      if (ls.right.back().id >= 0) sctx.fail("right lane with id " + std::to_string(ls.right.back().id));
+      if (ls.right.back().id >= 0)
+        sctx.fail("right lane with id " + std::to_string(ls.right.back().id));
     }
     auto by_distance = [](const Lane& a, const Lane& b) { return std::abs(a.id) < std::abs(b.id); };
     std::sort(ls.left.begin(), ls.left.end(), by_distance);
@@ -283,8 +284,7 @@ void check_links(const Map& map, const std::string& origin) {
         throw MapError(origin + ": road " + r.id + ": " + which + " road '" + link->id +
                        "' does not exist");
       }
-      if (link->element == RoadLink::Element::kJunction &&
-          map.find_junction(link->id) == nullptr) {
+      if (link->element == RoadLink::Element::kJunction && map.find_junction(link->id) == nullptr) {
         throw MapError(origin + ": road " + r.id + ": " + which + " junction '" + link->id +
                        "' does not exist");
       }
@@ -294,8 +294,8 @@ void check_links(const Map& map, const std::string& origin) {
     for (const Connection& c : j.connections) {
       for (const std::string* id : {&c.incoming_road, &c.connecting_road}) {
         if (map.find_road(*id) == nullptr) {
-          throw MapError(origin + ": junction " + j.id + ": connection " + c.id + ": road '" +
-                         *id + "' does not exist");
+          throw MapError(origin + ": junction " + j.id + ": connection " + c.id + ": road '" + *id +
+                         "' does not exist");
         }
       }
     }
@@ -305,8 +305,10 @@ void check_links(const Map& map, const std::string& origin) {
 }  // namespace
 
 const Lane* LaneSection::find(int id) const {
-  if (id > 0 && static_cast<std::size_t>(id) <= left.size()) return &left[static_cast<std::size_t>(id - 1)];
-  if (id < 0 && static_cast<std::size_t>(-id) <= right.size()) return &right[static_cast<std::size_t>(-id - 1)];
+  if (id > 0 && static_cast<std::size_t>(id) <= left.size())
+    return &left[static_cast<std::size_t>(id - 1)];
+  if (id < 0 && static_cast<std::size_t>(-id) <= right.size())
+    return &right[static_cast<std::size_t>(-id - 1)];
   return nullptr;
 }
 

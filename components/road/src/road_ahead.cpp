@@ -121,8 +121,8 @@ int default_lane(const Road& road, double s) {
   for (auto lane = side.rbegin(); lane != side.rend(); ++lane) {
     if (lane->type == "driving") return lane->id;
   }
-  throw MapError("road " + road.id + ": no driving lane in the +s direction at s = " +
-                 std::to_string(s));
+  throw MapError("road " + road.id +
+                 ": no driving lane in the +s direction at s = " + std::to_string(s));
 }
 
 RoadAhead road_ahead(const Map& map, const LanePosition& start, const RoadAheadOptions& options) {
@@ -130,12 +130,12 @@ RoadAhead road_ahead(const Map& map, const LanePosition& start, const RoadAheadO
   if (start.road == nullptr) throw MapError("road ahead: no road");
   const Road& first = *start.road;
   if (start.s < 0.0 || start.s > first.length) {
-    throw MapError("road " + first.id + ": s = " + std::to_string(start.s) + " is off the road (0.." +
-                   std::to_string(first.length) + ")");
+    throw MapError("road " + first.id + ": s = " + std::to_string(start.s) +
+                   " is off the road (0.." + std::to_string(first.length) + ")");
   }
   if (first.section_at(start.s).find(start.lane) == nullptr || start.lane == 0) {
-    throw MapError("road " + first.id + ": no lane " + std::to_string(start.lane) + " at s = " +
-                   std::to_string(start.s));
+    throw MapError("road " + first.id + ": no lane " + std::to_string(start.lane) +
+                   " at s = " + std::to_string(start.s));
   }
   Walker w{&first, start.lane, start.s, driving_direction(first, start.lane)};
   double distance = 0.0;
@@ -166,9 +166,9 @@ RoadAhead road_ahead(const Map& map, const LanePosition& start, const RoadAheadO
       limit = std::max(limit, w.road->sections[section].s);
     }
     double h = std::min(options.integration_step, std::abs(limit - w.s));
-    const double rate =
-        offset_pose(*w.road, w.s + 0.5 * h * w.direction, lane_centre(*w.road, w.s + 0.5 * h * w.direction, w.lane))
-            .arc_per_s;
+    const double rate = offset_pose(*w.road, w.s + 0.5 * h * w.direction,
+                                    lane_centre(*w.road, w.s + 0.5 * h * w.direction, w.lane))
+                            .arc_per_s;
     if (distance + rate * h > next_target) h = (next_target - distance) / rate;
     const double before = w.s;
     w.s += h * w.direction;

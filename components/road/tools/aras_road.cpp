@@ -63,7 +63,8 @@ Arguments parse(int argc, char** argv) {
       args.road = value;
     } else if (flag == "--lane") {
       const double lane = parse_number(flag, value);
-      if (lane != std::floor(lane) || lane == 0.0) throw UsageError("--lane: '" + value + "' is not a non-zero lane id");
+      if (lane != std::floor(lane) || lane == 0.0)
+        throw UsageError("--lane: '" + value + "' is not a non-zero lane id");
       args.lane = static_cast<int>(lane);
     } else if (flag == "--s") {
       args.s = parse_number(flag, value);
@@ -106,7 +107,8 @@ double max_curvature(const Geometry& g) {
       return std::max(std::abs(g.curv_start), std::abs(g.curv_end));
     default: {
       double k = 0.0;
-      for (int i = 0; i <= 200; ++i) k = std::max(k, std::abs(geometry_pose(g, g.length * i / 200.0).kappa));
+      for (int i = 0; i <= 200; ++i)
+        k = std::max(k, std::abs(geometry_pose(g, g.length * i / 200.0).kappa));
       return k;
     }
   }
@@ -195,8 +197,11 @@ void sample_road(const Road& road, double step, const std::optional<int>& lane) 
       const Pose pose = reference_pose(road, s);
       const LaneSection& section = road.section_at(s);
       x = pose.x, y = pose.y, hdg = pose.hdg, kappa = pose.kappa;
-      left = section.left.empty() ? 0.0 : lane_border(road, s, static_cast<int>(section.left.size())).t;
-      right = section.right.empty() ? 0.0 : lane_border(road, s, -static_cast<int>(section.right.size())).t;
+      left = section.left.empty() ? 0.0
+                                  : lane_border(road, s, static_cast<int>(section.left.size())).t;
+      right = section.right.empty()
+                  ? 0.0
+                  : lane_border(road, s, -static_cast<int>(section.right.size())).t;
     }
     std::printf("%s,", road.id.c_str());
     print_number(s);

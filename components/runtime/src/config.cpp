@@ -35,8 +35,8 @@ ConfigNode ConfigNode::from_string(const std::string& text, const std::string& o
   try {
     shared->root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                      e.msg);
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) +
+                      ": YAML syntax error: " + e.msg);
   }
   if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
   if (!shared->root.IsMap()) throw ConfigError(origin + ": top level must be a mapping");
@@ -102,8 +102,7 @@ double ConfigNode::number_or(const std::string& key, double fallback, double min
   return has(key) ? number(key, min, max) : fallback;
 }
 
-std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min,
-                                 std::int64_t max) const {
+std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min, std::int64_t max) const {
   const YAML::Node value = required_scalar(key);
   const std::string& raw = value.Scalar();
   char* end = nullptr;
@@ -119,14 +118,12 @@ std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min,
   return parsed;
 }
 
-std::int64_t ConfigNode::integer_or(const std::string& key, std::int64_t fallback,
-                                    std::int64_t min, std::int64_t max) const {
+std::int64_t ConfigNode::integer_or(const std::string& key, std::int64_t fallback, std::int64_t min,
+                                    std::int64_t max) const {
   return has(key) ? integer(key, min, max) : fallback;
 }
 
-std::string ConfigNode::text(const std::string& key) const {
-  return required_scalar(key).Scalar();
-}
+std::string ConfigNode::text(const std::string& key) const { return required_scalar(key).Scalar(); }
 
 std::string ConfigNode::text_or(const std::string& key, const std::string& fallback) const {
   return has(key) ? text(key) : fallback;

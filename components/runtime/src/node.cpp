@@ -2,12 +2,11 @@
 
 #include <pthread.h>
 #include <systemd/sd-daemon.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
 #include <cstdlib>
-#include <unistd.h>
-
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
@@ -103,9 +102,9 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   qos.name("aras/" + options.component);
   auto* participant = factory->create_participant(options.domain_id, qos, listener);
   if (participant == nullptr) {
-    throw NodeError("cannot create DDS participant on domain " +
-                    std::to_string(options.domain_id) + " with profile '" +
-                    options.participant_profile + "' of " + options.dds_profiles_file);
+    throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
+                    " with profile '" + options.participant_profile + "' of " +
+                    options.dds_profiles_file);
   }
   return participant;
 }
@@ -235,11 +234,11 @@ dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataT
   if (participant_->find_type(support.get_type_name()).empty()) {
     support.register_type(participant_);
   }
-  if (auto* existing =
-          dynamic_cast<dds::Topic*>(participant_->lookup_topicdescription(topic))) {
+  if (auto* existing = dynamic_cast<dds::Topic*>(participant_->lookup_topicdescription(topic))) {
     return existing;
   }
-  auto* created = participant_->create_topic(topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  auto* created =
+      participant_->create_topic(topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (created == nullptr) throw NodeError("cannot create DDS topic " + topic);
   return created;
 }
@@ -249,8 +248,7 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   auto* writer = publisher_->create_datawriter_with_profile(dds_topic, topic, listener);
   if (writer == nullptr) {
-    throw NodeError(options_.dds_profiles_file + ": no usable data_writer profile '" + topic +
-                    "'");
+    throw NodeError(options_.dds_profiles_file + ": no usable data_writer profile '" + topic + "'");
   }
   return writer;
 }
@@ -260,16 +258,15 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   auto* reader = subscriber_->create_datareader_with_profile(dds_topic, topic, subscription);
   if (reader == nullptr) {
-    throw NodeError(options_.dds_profiles_file + ": no usable data_reader profile '" + topic +
-                    "'");
+    throw NodeError(options_.dds_profiles_file + ": no usable data_reader profile '" + topic + "'");
   }
   subscription->attach(reader);
 }
 
 void Node::every(double period, std::function<void()> callback) {
   const auto period_ns = s_to_ns(period);
-  timers_.push_back({period_ns, monotonic_ns() + static_cast<std::uint64_t>(period_ns),
-                     std::move(callback)});
+  timers_.push_back(
+      {period_ns, monotonic_ns() + static_cast<std::uint64_t>(period_ns), std::move(callback)});
 }
 
 void Node::set_health(HealthState state, const std::string& reason) {

@@ -1,12 +1,12 @@
 #include "dynamic_json.hpp"
 
-#include <map>
-
 #include <fastrtps/types/DynamicType.h>
 #include <fastrtps/types/DynamicTypeMember.h>
 #include <fastrtps/types/MemberDescriptor.h>
 #include <fastrtps/types/TypeDescriptor.h>
 #include <fastrtps/types/TypeObjectFactory.h>
+
+#include <map>
 
 #include "aras/msg/register_all_types.hpp"
 

@@ -2,10 +2,10 @@
 // fastddsgen -typeobject), so that field names are exactly the IDL's and no topic needs code here.
 #pragma once
 
-#include <string>
-
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicTypePtr.h>
+
+#include <string>
 
 #include "aras/runtime/json_writer.hpp"
 

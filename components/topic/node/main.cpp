@@ -3,17 +3,13 @@
 //   aras-topic echo TOPIC [--count N] [--json] [--timeout S]
 //   aras-topic hz TOPIC [--window N] [--duration S] [--json]
 // Common options: --dds-profiles FILE, --domain ID (default: $ARAS_DDS_PROFILES, $ARAS_DOMAIN_ID).
+#include <fastrtps/types/DynamicDataFactory.h>
+#include <fastrtps/types/DynamicPubSubType.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <iostream>
-#include <map>
-#include <mutex>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -21,13 +17,17 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastrtps/types/DynamicDataFactory.h>
-#include <fastrtps/types/DynamicPubSubType.h>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "aras/runtime/bus.hpp"
 #include "aras/runtime/clock.hpp"
-#include "aras/runtime/node.hpp"
 #include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/node.hpp"
 #include "aras/topic/rate_meter.hpp"
 #include "dynamic_json.hpp"
 
@@ -35,8 +35,8 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 namespace types = eprosima::fastrtps::types;
-using aras::runtime::monotonic_ns;
 using aras::runtime::JsonWriter;
+using aras::runtime::monotonic_ns;
 
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
@@ -255,7 +255,8 @@ class DynamicReader {
     participant_ = aras::runtime::create_participant(participant_options(args));
     dds::TypeSupport support(new types::DynamicPubSubType(type_));
     support.register_type(participant_);
-    topic_ = participant_->create_topic(args.topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    topic_ =
+        participant_->create_topic(args.topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (topic_ == nullptr || subscriber_ == nullptr) {
       throw std::runtime_error("cannot create topic " + args.topic);
@@ -328,8 +329,8 @@ int run_hz(const Arguments& args) {
   while (!g_stop.load()) {
     const std::uint64_t now = monotonic_ns();
     if (args.duration && now - start >= static_cast<std::uint64_t>(*args.duration * 1e9)) break;
-    if (reader.next(std::min<std::uint64_t>(next_report - std::min(next_report, now) + 1,
-                                            100'000'000))) {
+    if (reader.next(
+            std::min<std::uint64_t>(next_report - std::min(next_report, now) + 1, 100'000'000))) {
       meter.on_sample(monotonic_ns());
     }
     if (monotonic_ns() < next_report) continue;

@@ -22,8 +22,8 @@ class CanBusError : public std::runtime_error {
 };
 
 struct CanBusOptions {
-  std::vector<std::uint32_t> receive_ids;  // kernel filter (socketcan); empty = everything
-  bool replay_realtime = true;             // candump: keep the recorded pace, else flat out
+  std::vector<std::uint32_t> receive_ids;         // kernel filter (socketcan); empty = everything
+  bool replay_realtime = true;                    // candump: keep the recorded pace, else flat out
   std::string multicast_interface = "127.0.0.1";  // udp-multicast: interface to send on
 };
 

@@ -21,10 +21,10 @@ class DbcError : public std::runtime_error {
 
 struct DbcSignal {
   std::string name;
-  int start_bit = 0;           // Intel: LSB; Motorola: MSB, sawtooth numbering [bit]
-  int length = 1;              // [bit], 1..64
-  bool little_endian = true;   // @1 Intel, @0 Motorola
-  bool is_signed = false;      // '-' two's complement
+  int start_bit = 0;          // Intel: LSB; Motorola: MSB, sawtooth numbering [bit]
+  int length = 1;             // [bit], 1..64
+  bool little_endian = true;  // @1 Intel, @0 Motorola
+  bool is_signed = false;     // '-' two's complement
   double factor = 1.0, offset = 0.0;
   double minimum = 0.0, maximum = 0.0;  // physical range; both 0 = unconstrained
   std::string unit;
@@ -36,10 +36,10 @@ struct DbcSignal {
 };
 
 struct DbcMessage {
-  std::uint32_t id = 0;        // 11 or 29 bit identifier
+  std::uint32_t id = 0;  // 11 or 29 bit identifier
   bool extended = false;
   std::string name;
-  int dlc = 8;                 // [byte]
+  int dlc = 8;  // [byte]
   std::string transmitter;
   std::vector<DbcSignal> signals;
   std::string comment;

@@ -23,17 +23,17 @@ struct SignalRef {
 };
 
 struct FieldRule {
-  std::string field;     // IDL field name
+  std::string field;  // IDL field name
   SignalRef source;
-  double scale = 1.0;    // physical value * scale = field value (SI)
-  int bit = -1;          // >= 0: the field is this bit of the raw value (0 or 1)
+  double scale = 1.0;  // physical value * scale = field value (SI)
+  int bit = -1;        // >= 0: the field is this bit of the raw value (0 or 1)
 };
 
 struct ValidityRule {
-  std::string field;              // IDL boolean field
+  std::string field;  // IDL boolean field
   SignalRef source;
-  std::uint64_t fault_mask = 0;   // invalid while raw & fault_mask != 0
-  bool at_least = false;          // else: invalid while the physical value < minimum
+  std::uint64_t fault_mask = 0;  // invalid while raw & fault_mask != 0
+  bool at_least = false;         // else: invalid while the physical value < minimum
   double minimum = 0.0;
 };
 
@@ -81,8 +81,8 @@ class SensorAssembler {
   explicit SensorAssembler(const GatewayMapping& mapping) : mapping_(mapping) {}
 
   // A frame that decoded and passed its checks; appends the samples it completes.
-  void on_frame(const DbcMessage& message, const std::vector<DecodedSignal>& signals,
-                double now, std::vector<TopicSample>& out);
+  void on_frame(const DbcMessage& message, const std::vector<DecodedSignal>& signals, double now,
+                std::vector<TopicSample>& out);
   // Messages of the mapping overdue at `now`: "IMU_Accel" etc.
   std::vector<std::string> overdue(double now) const;
 
@@ -99,7 +99,8 @@ using FieldValue = std::variant<double, std::string>;
 
 // Fills frame id, length and payload (not the E2E signals); false with `error` on a value that
 // does not fit its signal or an enumerator the mapping does not know.
-bool encode_transmit(const TransmitMapping& mapping, const std::map<std::string, FieldValue>& fields,
-                     CanFrame& frame, std::string& error);
+bool encode_transmit(const TransmitMapping& mapping,
+                     const std::map<std::string, FieldValue>& fields, CanFrame& frame,
+                     std::string& error);
 
 }  // namespace aras::gateway

@@ -27,8 +27,8 @@ bool encode_raw(const DbcSignal& signal, std::int64_t raw, CanFrame& frame);
 struct DecodedSignal {
   const DbcSignal* signal = nullptr;
   std::int64_t raw = 0;
-  double value = 0.0;        // physical, in the signal's unit
-  bool in_range = true;      // inside [minimum, maximum] (always, if both are 0)
+  double value = 0.0;    // physical, in the signal's unit
+  bool in_range = true;  // inside [minimum, maximum] (always, if both are 0)
 };
 
 // Every signal present in the frame: plain ones, the multiplexor, and those multiplexed under its

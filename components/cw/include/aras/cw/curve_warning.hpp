@@ -15,11 +15,11 @@ enum class WarningLevel { kNone, kCautionary, kImminent, kUnavailable };
 const char* to_string(WarningLevel level);
 
 struct WarningOptions {
-  double jerk_window = 0.3;          // initial jerk = mean j_x over the plan's first [s] >= 0
-  double cautionary_jerk = -3.0;     // initial jerk at or below: CAUTIONARY [m/s^3] < 0
-  double imminent_jerk = -5.0;       // initial jerk at or below: IMMINENT [m/s^3] < cautionary
-  double hysteresis = 1.0;           // a level clears this far above its threshold [m/s^3] > 0
-  double hold_time = 0.5;            // a raised level lasts at least this long [s] >= 0
+  double jerk_window = 0.3;       // initial jerk = mean j_x over the plan's first [s] >= 0
+  double cautionary_jerk = -3.0;  // initial jerk at or below: CAUTIONARY [m/s^3] < 0
+  double imminent_jerk = -5.0;    // initial jerk at or below: IMMINENT [m/s^3] < cautionary
+  double hysteresis = 1.0;        // a level clears this far above its threshold [m/s^3] > 0
+  double hold_time = 0.5;         // a raised level lasts at least this long [s] >= 0
   // A plan that must leave the rider's envelope by more than this (envelope units) within the
   // jerk window's horizon is IMMINENT whatever its jerk [-] > 0.
   double imminent_excess = 0.05;
@@ -67,8 +67,8 @@ class CurveWarning {
 
   WarningOptions options_;
   WarningDecision decision_;
-  double raised_at_ = -1e300;        // when the level last rose [s]
-  double first_failure_at_ = -1.0;   // start of the current run of failed plans, -1 none [s]
+  double raised_at_ = -1e300;       // when the level last rose [s]
+  double first_failure_at_ = -1.0;  // start of the current run of failed plans, -1 none [s]
 };
 
 }  // namespace aras::cw

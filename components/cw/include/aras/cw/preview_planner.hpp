@@ -14,32 +14,32 @@
 namespace aras::cw {
 
 struct PlannerOptions {
-  int nodes = 101;                  // collocation nodes, N + 1, >= 101 [-]
-  double min_horizon = 150.0;       // shortest preview horizon [m] > 0
-  double horizon_time = 6.0;        // horizon covers at least this long at the current speed [s]
+  int nodes = 101;             // collocation nodes, N + 1, >= 101 [-]
+  double min_horizon = 150.0;  // shortest preview horizon [m] > 0
+  double horizon_time = 6.0;   // horizon covers at least this long at the current speed [s]
   // Envelope use (0..1, 1 = on the border) at which, in a steady turn, the comfort penalty's
   // growth balances the gain in travel time: sets the weight of W_a (see stage.hpp). The hard
   // envelope constraint stays at 1.
-  double envelope_use = 0.95;       // [-] in (0.5, 0.995)
-  double jerk_weight = 0.05;        // cost of one second at comfortable jerk, per second of travel [-]
+  double envelope_use = 0.95;  // [-] in (0.5, 0.995)
+  double jerk_weight = 0.05;   // cost of one second at comfortable jerk, per second of travel [-]
   // Cost of one second spent one envelope unit beyond the capability envelope, per second of
   // travel: large, so a plan leaves the envelope only when the rider is already too fast [-].
   double excess_weight = 100.0;
-  double jerk_bound_factor = 3.0;   // hard jerk bounds, multiples of the comfortable jerk [-] > 1
-  double lane_margin = 0.75;        // kept clear of each usable lane border [m] >= 0
-  double min_speed = 1.0;           // lowest speed a plan may reach [m/s] > 0
-  double max_speed = 80.0;          // highest speed a plan may reach [m/s]
-  double max_roll = 1.0;            // roll bound [rad]
-  double max_heading = 0.6;         // bound on the heading relative to the lane [rad]
+  double jerk_bound_factor = 3.0;  // hard jerk bounds, multiples of the comfortable jerk [-] > 1
+  double lane_margin = 0.75;       // kept clear of each usable lane border [m] >= 0
+  double min_speed = 1.0;          // lowest speed a plan may reach [m/s] > 0
+  double max_speed = 80.0;         // highest speed a plan may reach [m/s]
+  double max_roll = 1.0;           // roll bound [rad]
+  double max_heading = 0.6;        // bound on the heading relative to the lane [rad]
   // An initial offset outside the lane margin is brought back inside over the distance
   // travelled in this time instead of making the plan infeasible [s] > 0.
   double recovery_time = 1.0;
-  double max_solve_time = 0.08;     // wall-time cap of a warm-started solve [s] > 0
+  double max_solve_time = 0.08;  // wall-time cap of a warm-started solve [s] > 0
   // Wall-time cap of a cold solve (the first plan, or after reset()): several times the warm
   // cap, as it starts from a guess instead of the previous plan [s] > 0.
   double max_cold_solve_time = 1.0;
-  int max_iterations = 100;         // iteration cap of one solve [-]
-  double tolerance = 1e-3;          // Ipopt convergence tolerance [-]
+  int max_iterations = 100;  // iteration cap of one solve [-]
+  double tolerance = 1e-3;   // Ipopt convergence tolerance [-]
 };
 
 class PreviewPlanner {

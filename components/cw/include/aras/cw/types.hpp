@@ -21,14 +21,14 @@ struct VehicleState {
 
 // The driven lane ahead: sample i lies i * spacing metres along the lane centre from `s`.
 struct RoadAhead {
-  double s = 0.0;                   // arc length of the vehicle along the lane centre [m]
-  double spacing = 1.0;             // between samples [m] > 0
+  double s = 0.0;        // arc length of the vehicle along the lane centre [m]
+  double spacing = 1.0;  // between samples [m] > 0
   // How far the vehicle is past the first sample: the road ahead was matched from an older
   // position than the state planned from [m] >= 0.
   double offset = 0.0;
-  std::vector<double> kappa;        // lane centre curvature, + left [1/m]
-  std::vector<double> b_left;       // lane centre to the usable left border, > 0 [m]
-  std::vector<double> b_right;      // lane centre to the usable right border, < 0 [m]
+  std::vector<double> kappa;             // lane centre curvature, + left [1/m]
+  std::vector<double> b_left;            // lane centre to the usable left border, > 0 [m]
+  std::vector<double> b_right;           // lane centre to the usable right border, < 0 [m]
   double distance_to_next_curve = -1.0;  // to the next curve start, -1 if none ahead [m]
 
   // Road ahead of the vehicle [m].
@@ -46,9 +46,9 @@ enum class PlanStatus {
 // The safe-optimal preview manoeuvre on its nodes (all vectors of the same length).
 struct PreviewManoeuvre {
   PlanStatus status = PlanStatus::kFailed;
-  double solve_time = 0.0;   // wall time of the solve [s]
-  int iterations = 0;        // solver iterations [-]
-  double cost = 0.0;         // objective [s]-equivalent [-]
+  double solve_time = 0.0;        // wall time of the solve [s]
+  int iterations = 0;             // solver iterations [-]
+  double cost = 0.0;              // objective [s]-equivalent [-]
   std::vector<double> s;          // arc length along the lane centre, s[0] = plan start [m]
   std::vector<double> t;          // time from the plan start [s]
   std::vector<double> u;          // speed [m/s]

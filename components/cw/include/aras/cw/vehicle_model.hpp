@@ -7,7 +7,8 @@
 // n kappa - 1, negative at n = 0): n is the lateral offset from the lane centre, positive left;
 // alpha the heading relative to the lane direction, positive left; kappa(s) the curvature of the
 // lane centre, positive turning left.
-//   ds/dt = u cos(alpha) / (1 - n kappa),  dn/dt = u sin(alpha),  dalpha/dt = omega_psi - kappa ds/dt
+//   ds/dt = u cos(alpha) / (1 - n kappa),  dn/dt = u sin(alpha),  dalpha/dt = omega_psi - kappa
+//   ds/dt
 #pragma once
 
 #include <cmath>
@@ -38,13 +39,13 @@ inline constexpr int kNodeVariables = kNodeStates + kNodeInputs + 1;
 
 // Sport-tourer with rider (issue defaults); Fig. 2 of the paper names them.
 struct VehicleParameters {
-  double m = 270.0;    // vehicle and rider mass [kg] > 0
-  double h = 0.64;     // centre of mass height [m] > 0
-  double rho_x = 0.36; // roll radius of gyration [m] > 0
-  double R = 0.30;     // wheel rolling radius [m] > 0
-  double r = 0.07;     // tyre cross-section radius [m] >= 0
-  double I_W = 1.4;    // spin inertia of the wheels [kg m^2] >= 0
-  double g = 9.81;     // gravity [m/s^2] > 0
+  double m = 270.0;     // vehicle and rider mass [kg] > 0
+  double h = 0.64;      // centre of mass height [m] > 0
+  double rho_x = 0.36;  // roll radius of gyration [m] > 0
+  double R = 0.30;      // wheel rolling radius [m] > 0
+  double r = 0.07;      // tyre cross-section radius [m] >= 0
+  double I_W = 1.4;     // spin inertia of the wheels [kg m^2] >= 0
+  double g = 9.81;      // gravity [m/s^2] > 0
 };
 
 // Eq. 6, the roll acceleration. The paper writes it z-down, where roll and yaw rate share their
@@ -60,8 +61,8 @@ T roll_acceleration(const VehicleParameters& p, const T& roll_rate, const T& rol
   const T sin_phi = sin(roll);
   const T cos_phi = cos(roll);
   const T inertia = p.rho_x * p.rho_x + p.h * p.h + p.r * p.h * cos_phi;
-  const T gravity_centripetal = p.h * (p.g * sin_phi - w * speed * cos_phi +
-                                       w * w * p.h * sin_phi * cos_phi);
+  const T gravity_centripetal =
+      p.h * (p.g * sin_phi - w * speed * cos_phi + w * w * p.h * sin_phi * cos_phi);
   const T gyroscopic = (p.I_W / p.m) * w * cos_phi * (w * sin_phi - speed / p.R);
   const T tyre_section = p.r * (p.h * (roll_rate * roll_rate + w * w) * sin_phi - w * speed);
   return (gravity_centripetal + gyroscopic + tyre_section) / inertia;
@@ -79,8 +80,7 @@ template <class T>
 void space_dynamics(const VehicleParameters& p, const T* z, double kappa, T* dx_ds) {
   using std::sin;
   const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
-  dx_ds[kRollRate] =
-      dt_ds * roll_acceleration(p, z[kRollRate], z[kRoll], z[kYawRate], z[kSpeed]);
+  dx_ds[kRollRate] = dt_ds * roll_acceleration(p, z[kRollRate], z[kRoll], z[kYawRate], z[kSpeed]);
   dx_ds[kRoll] = dt_ds * z[kRollRate];
   dx_ds[kYawRate] = dt_ds * z[kYawAccel];
   dx_ds[kYawAccel] = dt_ds * z[kYawJerk];

@@ -44,8 +44,8 @@ double lane_width(const Road& road, double s, int id);
 // along +s, with the arc length of P per unit s.
 struct OffsetPose {
   Pose pose;
-  double t = 0.0;             // lateral offset used [m]
-  double arc_per_s = 1.0;     // d(arc length of P)/ds [-]
+  double t = 0.0;          // lateral offset used [m]
+  double arc_per_s = 1.0;  // d(arc length of P)/ds [-]
 };
 OffsetPose offset_pose(const Road& road, double s, const Offset& offset);
 

@@ -35,25 +35,25 @@ enum class GeometryType { kLine, kArc, kSpiral, kPoly3, kParamPoly3 };
 struct Geometry {
   double s = 0.0, x = 0.0, y = 0.0, hdg = 0.0, length = 0.0;
   GeometryType type = GeometryType::kLine;
-  double curvature = 0.0;                    // arc [1/m]
-  double curv_start = 0.0, curv_end = 0.0;   // spiral [1/m]
-  Cubic poly3;                               // poly3: v(u) in the local frame, s0 = 0
-  Cubic u, v;                                // paramPoly3: u(p), v(p), s0 = 0
-  bool normalized = true;                    // paramPoly3 pRange: p = ds / length, else p = ds
+  double curvature = 0.0;                   // arc [1/m]
+  double curv_start = 0.0, curv_end = 0.0;  // spiral [1/m]
+  Cubic poly3;                              // poly3: v(u) in the local frame, s0 = 0
+  Cubic u, v;                               // paramPoly3: u(p), v(p), s0 = 0
+  bool normalized = true;                   // paramPoly3 pRange: p = ds / length, else p = ds
 };
 
 constexpr double kNoSpeedLimit = std::numeric_limits<double>::infinity();
 constexpr double kUnsetSpeedLimit = std::numeric_limits<double>::quiet_NaN();
 
 struct LaneSpeed {
-  double s_offset = 0.0;            // from the lane section start [m]
-  double max = kUnsetSpeedLimit;    // [m/s], kNoSpeedLimit for "no limit"
+  double s_offset = 0.0;          // from the lane section start [m]
+  double max = kUnsetSpeedLimit;  // [m/s], kNoSpeedLimit for "no limit"
 };
 
 struct Lane {
-  int id = 0;                       // > 0 left of the reference line, < 0 right
-  std::string type;                 // "driving", "shoulder", "sidewalk", ...
-  std::vector<Cubic> widths;        // s0 = sOffset from the lane section start
+  int id = 0;                 // > 0 left of the reference line, < 0 right
+  std::string type;           // "driving", "shoulder", "sidewalk", ...
+  std::vector<Cubic> widths;  // s0 = sOffset from the lane section start
   std::vector<LaneSpeed> speeds;
   bool has_predecessor = false, has_successor = false;
   int predecessor = 0, successor = 0;
@@ -84,13 +84,13 @@ struct Road {
   std::string id;
   std::string name;
   double length = 0.0;
-  std::string junction = "-1";    // id of the junction this road belongs to, "-1" none
-  bool left_hand_traffic = false; // rule="LHT"
+  std::string junction = "-1";     // id of the junction this road belongs to, "-1" none
+  bool left_hand_traffic = false;  // rule="LHT"
   RoadLink predecessor, successor;
-  std::vector<Geometry> plan_view;          // sorted by s
-  std::vector<Cubic> lane_offsets;          // s0 = record s
-  std::vector<LaneSection> sections;        // sorted by s
-  std::vector<RoadTypeRecord> types;        // sorted by s
+  std::vector<Geometry> plan_view;    // sorted by s
+  std::vector<Cubic> lane_offsets;    // s0 = record s
+  std::vector<LaneSection> sections;  // sorted by s
+  std::vector<RoadTypeRecord> types;  // sorted by s
 
   const LaneSection& section_at(double s) const;
   std::size_t section_index(double s) const;

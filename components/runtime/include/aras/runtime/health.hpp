@@ -14,13 +14,13 @@ std::string_view to_string(HealthState state);
 
 struct InputStatus {
   std::string topic;
-  bool received = false;           // a sample arrived since start
-  bool stale = true;               // not to be used: see reason
-  double age = 0.0;                // since the last sample, or since start if none [s]
-  std::uint64_t samples = 0;       // samples received [-]
+  bool received = false;              // a sample arrived since start
+  bool stale = true;                  // not to be used: see reason
+  double age = 0.0;                   // since the last sample, or since start if none [s]
+  std::uint64_t samples = 0;          // samples received [-]
   std::uint32_t deadline_misses = 0;  // deadline periods without a sample [-]
-  std::uint32_t writers = 0;       // live matched writers [-]
-  std::string reason;              // why stale, empty when fresh
+  std::uint32_t writers = 0;          // live matched writers [-]
+  std::string reason;                 // why stale, empty when fresh
 };
 
 // One subscribed topic. A DDS reader's deadline timer only starts with the first sample, so a
@@ -43,7 +43,7 @@ class InputMonitor {
   InputStatus status_;
   std::uint64_t start_ns_;
   std::uint64_t last_sample_ns_ = 0;
-  double startup_timeout_;         // [s]
+  double startup_timeout_;  // [s]
   bool missed_since_sample_ = false;
   bool had_writer_ = false;
 };

@@ -9,13 +9,6 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
-#include <memory>
-#include <mutex>
-#include <string>
-#include <thread>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -26,6 +19,12 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "aras/runtime/clock.hpp"
 #include "aras/runtime/config.hpp"
@@ -40,15 +39,15 @@ class NodeError : public std::runtime_error {
 };
 
 struct NodeOptions {
-  std::string component;           // health key and Header::source, e.g. "cw" [-]
-  std::string dds_profiles_file;   // Fast DDS XML profiles: topic QoS and default participant [path]
+  std::string component;          // health key and Header::source, e.g. "cw" [-]
+  std::string dds_profiles_file;  // Fast DDS XML profiles: topic QoS and default participant [path]
   // Optional second XML file loaded after the first, holding the participant profile of a real
   // ECU network (config/dds/vehicle_participant.xml); empty = none [path].
   std::string participant_profiles_file;
   std::string participant_profile = "aras_participant";  // participant profile to use [-]
-  std::uint32_t domain_id = 0;     // DDS domain [-], 0..232
-  double health_period = 1.0;      // aras/health publication period when nothing changes [s]
-  double startup_timeout = 2.0;    // an input with no sample this long after start is stale [s]
+  std::uint32_t domain_id = 0;                           // DDS domain [-], 0..232
+  double health_period = 1.0;    // aras/health publication period when nothing changes [s]
+  double startup_timeout = 2.0;  // an input with no sample this long after start is stale [s]
 };
 
 // Reads the optional `node:` section of a component's YAML (keys dds_profiles,
@@ -65,7 +64,8 @@ std::string default_dds_profiles_file();
 // Loads the XML profiles and creates a participant named "aras/<component>" from the participant
 // profile. Nodes call it through Node; tools that are not nodes (aras-topic) call it directly.
 eprosima::fastdds::dds::DomainParticipant* create_participant(
-    const NodeOptions& options, eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+    const NodeOptions& options,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 class Node;
 
@@ -73,14 +73,14 @@ class Node;
 // deadline, or it crashes when the deadline fires.
 class WriterListener : public eprosima::fastdds::dds::DataWriterListener {
  public:
-  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
-                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status)
-      override {
+  void on_offered_deadline_missed(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& status) override {
     missed_.fetch_add(static_cast<std::uint32_t>(status.total_count_change));
   }
-  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
-                              const eprosima::fastdds::dds::PublicationMatchedStatus& status)
-      override {
+  void on_publication_matched(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::PublicationMatchedStatus& status) override {
     readers_.store(static_cast<std::uint32_t>(status.current_count));
   }
   std::uint32_t deadline_misses() const { return missed_.load(); }
@@ -136,8 +136,9 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   void on_requested_deadline_missed(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
-                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
   void on_subscription_matched(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
@@ -255,8 +256,8 @@ class Node {
       eprosima::fastdds::dds::DataWriterListener* listener);
   void create_reader(const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
                      SubscriptionBase* subscription);
-  eprosima::fastdds::dds::Topic* find_or_create_topic(
-      const std::string& topic, eprosima::fastdds::dds::TopicDataType* type);
+  eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& topic,
+                                                      eprosima::fastdds::dds::TopicDataType* type);
   void wake();
   void process_inputs();
   void publish_health(bool force);
