@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+option(ARAS_BUILD_TESTS "Build the unit, process and fuzz tests and the benchmarks" ON)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ArasWarnings)
 include(ArasIdl)
@@ -28,13 +30,17 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # Where installed and build-tree binaries find config/ (DDS profiles, YAML) by default.
 set(ARAS_SOURCE_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
 
-enable_testing()
-find_package(GTest REQUIRED)
-
 aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 
 add_subdirectory(components)
 add_subdirectory(gateway)
-add_subdirectory(tests)
+if(ARAS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(ArasFuzz)
+  add_subdirectory(tests)
+endif()
 
-install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/aras)
+# The binaries look for their configuration in CMAKE_INSTALL_FULL_SYSCONFDIR/aras as configured
+# (/etc/aras for a /usr prefix, GNUInstallDirs' rule), so it is installed there and nowhere else.
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras)

@@ -1,5 +1,5 @@
-# Warnings as errors on project code only: generated IDL code and third-party headers are exempt
-# (they are included as SYSTEM or built in targets that do not call this).
-function(aras_project_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
-endfunction()
+# Warnings as errors on project code only: every project target links aras_warnings; generated
+# IDL code and third-party headers are exempt (included as SYSTEM or built in targets that do not
+# link it).
+add_library(aras_warnings INTERFACE)
+target_compile_options(aras_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)

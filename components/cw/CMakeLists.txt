@@ -4,16 +4,16 @@ add_library(aras_cw_core STATIC src/preview_nlp.cpp src/preview_planner.cpp src/
 target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aras_cw_core PUBLIC aras_config PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
-aras_project_warnings(aras_cw_core)
+target_link_libraries(aras_cw_core PRIVATE aras_warnings)
 
 # The node: IDL <-> core conversion and wiring only.
 add_executable(aras-cw node/main.cpp)
 target_link_libraries(aras-cw PRIVATE aras_cw_core aras_runtime)
-aras_project_warnings(aras-cw)
+target_link_libraries(aras-cw PRIVATE aras_warnings)
 install(TARGETS aras-cw RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The offline planner on OpenDRIVE roads.
 add_executable(aras-plan tools/aras_plan.cpp)
 target_link_libraries(aras-plan PRIVATE aras_cw_core aras_road_core aras_config)
-aras_project_warnings(aras-plan)
+target_link_libraries(aras-plan PRIVATE aras_warnings)
 install(TARGETS aras-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

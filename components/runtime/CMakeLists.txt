@@ -7,10 +7,10 @@ target_link_libraries(aras_config PUBLIC yaml-cpp)
 target_compile_definitions(aras_config PRIVATE
   ARAS_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras"
   ARAS_SOURCE_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}")
-aras_project_warnings(aras_config)
+target_link_libraries(aras_config PRIVATE aras_warnings)
 
 # aras_runtime: the one library every node process links (participant, QoS, health, systemd).
 add_library(aras_runtime STATIC src/node.cpp)
 target_link_libraries(aras_runtime PUBLIC aras_config aras_idl fastrtps PkgConfig::SYSTEMD
                                           Threads::Threads)
-aras_project_warnings(aras_runtime)
+target_link_libraries(aras_runtime PRIVATE aras_warnings)

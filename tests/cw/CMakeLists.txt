@@ -7,12 +7,12 @@ target_link_libraries(cw_unit_tests PRIVATE aras_cw_core Eigen3::Eigen PkgConfig
 target_include_directories(cw_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/components/cw/src)
 target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
-aras_project_warnings(cw_unit_tests)
+target_link_libraries(cw_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
 add_executable(cw_feeder cw_feeder.cpp)
 target_link_libraries(cw_feeder PRIVATE aras_cw_core aras_runtime)
-aras_project_warnings(cw_feeder)
+target_link_libraries(cw_feeder PRIVATE aras_warnings)
 
 add_test(NAME cw.node_warns_on_the_bus
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cw_node_test.py
@@ -26,7 +26,7 @@ add_executable(cw_planner_benchmark planner_benchmark.cpp)
 target_link_libraries(cw_planner_benchmark PRIVATE aras_cw_core benchmark::benchmark)
 target_compile_definitions(cw_planner_benchmark PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
-aras_project_warnings(cw_planner_benchmark)
+target_link_libraries(cw_planner_benchmark PRIVATE aras_warnings)
 
 add_test(NAME cw.aras_plan_cli
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/aras_plan_test.py

@@ -3,7 +3,7 @@ target_link_libraries(gateway_unit_tests PRIVATE aras_gateway_core GTest::gtest_
 target_compile_definitions(gateway_unit_tests PRIVATE
   ARAS_CAN_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/can"
   ARAS_TEST_GATEWAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-aras_project_warnings(gateway_unit_tests)
+target_link_libraries(gateway_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(gateway_unit_tests)
 
 # Independent implementations as separate processes: canmatrix encodes, python-can sends over
@@ -21,20 +21,10 @@ add_test(NAME gateway.socketcan_backend
 set_tests_properties(gateway.socketcan_backend PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
 
 if(CLANGXX_14)
-  set(gateway_dir ${CMAKE_SOURCE_DIR}/gateway)
-  set(can_fuzz_sources ${gateway_dir}/src/dbc.cpp ${gateway_dir}/src/signal_codec.cpp
-                       ${gateway_dir}/src/e2e.cpp ${gateway_dir}/src/candump.cpp
-                       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can_decoder.cpp)
-  add_custom_command(
-    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder
-    COMMAND ${CLANGXX_14} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -I${gateway_dir}/include
-            -DARAS_CAN_DBC="${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc" ${can_fuzz_sources}
-            -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder
-    DEPENDS ${can_fuzz_sources}
-    COMMENT "clang++-14: libFuzzer target for the CAN decoder"
-    VERBATIM)
-  add_custom_target(fuzz_can_decoder_target ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder)
+  aras_add_fuzzer(fuzz_can_decoder HARNESS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can_decoder.cpp
+                  CORES aras_gateway_core aras_config
+                  DEFINES ARAS_CAN_DBC="${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc"
+                  LIBS -lyaml-cpp)
   set(can_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_corpus)
   add_test(NAME gateway.fuzz_can_decoder
            COMMAND sh -c "mkdir -p '${can_corpus}' && printf '(1.0) can0 100#FDBC93238CB40093\\n(2.0) can0 18FF00E5##1AABB\\n' > '${can_corpus}/seed.log' && cp '${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc' '${can_corpus}/' && '${CMAKE_CURRENT_BINARY_DIR}/fuzz_can_decoder' -max_total_time=45 -max_len=8192 -timeout=10 -seed=1 '${can_corpus}'")

@@ -2,7 +2,7 @@ add_executable(road_unit_tests geometry_test.cpp map_test.cpp matching_test.cpp)
 target_link_libraries(road_unit_tests PRIVATE aras_road_core GTest::gtest_main)
 target_compile_definitions(road_unit_tests PRIVATE
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
-aras_project_warnings(road_unit_tests)
+target_link_libraries(road_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(road_unit_tests PROPERTIES TIMEOUT 120)
 
 add_test(NAME road.aras_road_cli
@@ -12,7 +12,7 @@ set_tests_properties(road.aras_road_cli PROPERTIES TIMEOUT 60)
 
 add_executable(state_feeder state_feeder.cpp)
 target_link_libraries(state_feeder PRIVATE aras_runtime)
-aras_project_warnings(state_feeder)
+target_link_libraries(state_feeder PRIVATE aras_warnings)
 
 add_test(NAME road.node_and_chain_to_warning
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/road_node_test.py
@@ -21,29 +21,15 @@ add_test(NAME road.node_and_chain_to_warning
 set_tests_properties(road.node_and_chain_to_warning PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "ARAS_DOMAIN_ID=22")
 
-# Fuzzing the parser and the evaluation behind it: libFuzzer needs clang (Debian clang-14,
-# libclang-rt-14-dev), so the target is compiled by a custom command; the test runs it for a
-# bounded time from the shared roads as seeds.
-find_program(CLANGXX_14 clang++-14)
+# Fuzzing the parser and the evaluation behind it for a bounded time, the shared roads as seeds.
 if(CLANGXX_14)
-  set(road_dir ${CMAKE_SOURCE_DIR}/components/road)
-  set(fuzz_sources ${road_dir}/src/fresnel.cpp ${road_dir}/src/parser.cpp
-                   ${road_dir}/src/geometry.cpp ${road_dir}/src/road_ahead.cpp
-                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_opendrive.cpp)
-  add_custom_command(
-    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_opendrive
-    COMMAND ${CLANGXX_14} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -I${road_dir}/include ${fuzz_sources}
-            ${PUGIXML_LINK_LIBRARIES} -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_opendrive
-    DEPENDS ${fuzz_sources}
-    COMMENT "clang++-14: libFuzzer target for the OpenDRIVE parser"
-    VERBATIM)
-  add_custom_target(fuzz_opendrive_target ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_opendrive)
+  aras_add_fuzzer(fuzz_opendrive HARNESS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_opendrive.cpp
+                  CORES aras_road_core LIBS ${PUGIXML_LINK_LIBRARIES} ${PROJ_LINK_LIBRARIES})
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME road.fuzz_opendrive_parser
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                    sh -c "mkdir -p '${corpus}' && cp ${CMAKE_SOURCE_DIR}/tests/data/roads/esmini_*.xodr ${CMAKE_SOURCE_DIR}/tests/data/roads/maliput_*.xodr ${CMAKE_SOURCE_DIR}/config/maps/*.xodr '${corpus}/' && '${CMAKE_CURRENT_BINARY_DIR}/fuzz_opendrive' -max_total_time=60 -max_len=16384 -timeout=10 -rss_limit_mb=2048 -seed=1 '${corpus}'")
   set_tests_properties(road.fuzz_opendrive_parser PROPERTIES TIMEOUT 180)
 else()
-  message(WARNING "clang++-14 not found: the OpenDRIVE fuzz test is not built (deploy/aras setup installs it)")
+  message(WARNING "clang++-14 not found: the fuzz tests are not built (deploy/aras setup installs it)")
 endif()

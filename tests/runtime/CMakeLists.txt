@@ -4,12 +4,12 @@ target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
   ARAS_VEHICLE_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/vehicle_participant.xml")
-aras_project_warnings(runtime_unit_tests)
+target_link_libraries(runtime_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(runtime_unit_tests PROPERTIES ENVIRONMENT "ARAS_DOMAIN_ID=11")
 
 add_executable(bus_probe bus_probe.cpp)
 target_link_libraries(bus_probe PRIVATE aras_runtime)
-aras_project_warnings(bus_probe)
+target_link_libraries(bus_probe PRIVATE aras_warnings)
 
 # Multi-process: two processes exchange a topic; the publisher is SIGKILLed; the subscriber must
 # report the deadline miss within 3 periods and the writer's loss in under a second.

@@ -1,6 +1,6 @@
 add_executable(topic_unit_tests rate_meter_test.cpp)
 target_link_libraries(topic_unit_tests PRIVATE aras_topic_core GTest::gtest_main)
-aras_project_warnings(topic_unit_tests)
+target_link_libraries(topic_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(topic_unit_tests)
 
 # aras-topic against a live publisher: list, echo --json (IDL field names), hz.
