@@ -29,6 +29,11 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 
 # Where installed and build-tree binaries find config/ (DDS profiles, YAML) by default.
 set(ARAS_SOURCE_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+# Where build-tree binaries find the configuration the build generates (the topics' QoS).
+set(ARAS_GENERATED_CONFIG_DIR ${CMAKE_BINARY_DIR}/config)
+# Generated from idl/bus.yaml (components/runtime): the topics' QoS profiles, the README's table.
+set(ARAS_TOPIC_PROFILES ${ARAS_GENERATED_CONFIG_DIR}/dds/aras_topics.xml)
+set(ARAS_BUS_TABLE_MARKDOWN ${CMAKE_BINARY_DIR}/bus_table.md)
 
 aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 

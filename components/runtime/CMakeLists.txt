@@ -1,16 +1,33 @@
+# The bus table, idl/bus.yaml, generated at build time into the typed topic header, the topics'
+# QoS profiles and the README's table (compared with README.md by a test).
+add_executable(aras-bus-codegen tools/bus_codegen.cpp)
+target_link_libraries(aras-bus-codegen PRIVATE yaml-cpp aras_warnings)
+set(bus_header ${CMAKE_BINARY_DIR}/generated/aras/bus/topics.hpp)
+file(GLOB idl_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/idl/*.idl)
+add_custom_command(
+  OUTPUT ${bus_header} ${ARAS_TOPIC_PROFILES} ${ARAS_BUS_TABLE_MARKDOWN}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated/aras/bus
+          ${ARAS_GENERATED_CONFIG_DIR}/dds
+  COMMAND aras-bus-codegen ${CMAKE_SOURCE_DIR}/idl/bus.yaml ${CMAKE_SOURCE_DIR}/idl ${bus_header}
+          ${ARAS_TOPIC_PROFILES} ${ARAS_BUS_TABLE_MARKDOWN}
+  DEPENDS aras-bus-codegen ${CMAKE_SOURCE_DIR}/idl/bus.yaml ${idl_files}
+  COMMENT "aras-bus-codegen: bus table from idl/bus.yaml"
+  VERBATIM)
+install(FILES ${ARAS_TOPIC_PROFILES} DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras/dds)
+
 # aras_config: YAML loading, bus table, input freshness, JSON output, install paths; no DDS, so
 # component cores and tools may use it.
 add_library(aras_config STATIC src/config.cpp src/bus.cpp src/clock.cpp src/health.cpp
-                        src/json_writer.cpp src/paths.cpp src/statistics.cpp)
-target_include_directories(aras_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aras_config PUBLIC yaml-cpp)
+                        src/json_writer.cpp src/paths.cpp src/statistics.cpp ${bus_header})
+target_include_directories(aras_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                              ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(aras_config PUBLIC yaml-cpp PRIVATE aras_warnings)
 target_compile_definitions(aras_config PRIVATE
   ARAS_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras"
-  ARAS_SOURCE_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}")
-target_link_libraries(aras_config PRIVATE aras_warnings)
+  ARAS_SOURCE_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}"
+  ARAS_GENERATED_CONFIG_DIR="${ARAS_GENERATED_CONFIG_DIR}")
 
 # aras_runtime: the one library every node process links (participant, QoS, health, systemd).
 add_library(aras_runtime STATIC src/node.cpp)
 target_link_libraries(aras_runtime PUBLIC aras_config aras_idl fastrtps PkgConfig::SYSTEMD
-                                          Threads::Threads)
-target_link_libraries(aras_runtime PRIVATE aras_warnings)
+                                          Threads::Threads PRIVATE aras_warnings)

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   Participant profile for a vehicle with several ECUs on an automotive Ethernet network. Loaded
-  after aras_profiles.xml (which keeps the topic QoS) by setting, in each systemd unit:
+  after aras_profiles.xml and aras_topics.xml (the topics' QoS) by setting, in each systemd unit:
     ARAS_DDS_PARTICIPANT_PROFILES=/etc/aras/dds/vehicle_participant.xml
     ARAS_DDS_PARTICIPANT_PROFILE=aras_vehicle_participant
   EDIT BEFORE USE: the addresses below are RFC 5737 documentation placeholders. Put this ECU's

@@ -109,11 +109,13 @@ struct SensorTopic {
 };
 
 template <class PubSubType>
-SensorTopic make_sensor_topic(aras::runtime::Node& node, const ReceiveMapping& r,
+SensorTopic make_sensor_topic(aras::runtime::Node& node,
+                              const aras::runtime::Topic<PubSubType>& topic,
+                              const ReceiveMapping& r,
                               const Setters<typename PubSubType::type>& setters,
                               const std::string& file) {
   check_fields(r, setters, file);
-  auto& writer = node.advertise<PubSubType>(r.topic);
+  auto& writer = node.advertise(topic);
   auto sample = std::make_shared<typename PubSubType::type>();
   return {[&writer, sample, &setters](const TopicSample& s) {
     sample->header().stamp_ns(0);
@@ -210,15 +212,15 @@ int node_main(int argc, char** argv) {
   aras::runtime::Node node(node_options);
   std::map<std::string, SensorTopic> topics;
   for (const ReceiveMapping& r : mapping.receive) {
-    if (r.topic == "aras/sensor/imu")
-      topics[r.topic] = make_sensor_topic<aras::msg::ImuPubSubType>(node, r, kImu, config_file);
-    else if (r.topic == "aras/sensor/gnss")
-      topics[r.topic] = make_sensor_topic<aras::msg::GnssPubSubType>(node, r, kGnss, config_file);
-    else if (r.topic == "aras/sensor/vehicle")
+    if (r.topic == aras::bus::kImu.name())
+      topics[r.topic] = make_sensor_topic(node, aras::bus::kImu, r, kImu, config_file);
+    else if (r.topic == aras::bus::kGnss.name())
+      topics[r.topic] = make_sensor_topic(node, aras::bus::kGnss, r, kGnss, config_file);
+    else if (r.topic == aras::bus::kVehicleSensors.name())
       topics[r.topic] =
-          make_sensor_topic<aras::msg::VehicleSensorsPubSubType>(node, r, kVehicle, config_file);
-    else if (r.topic == "aras/sensor/radar")
-      topics[r.topic] = make_sensor_topic<aras::msg::RadarPubSubType>(node, r, kRadar, config_file);
+          make_sensor_topic(node, aras::bus::kVehicleSensors, r, kVehicle, config_file);
+    else if (r.topic == aras::bus::kRadar.name())
+      topics[r.topic] = make_sensor_topic(node, aras::bus::kRadar, r, kRadar, config_file);
     else
       throw ConfigError(config_file + ": receive." + r.topic + ": not a sensor topic of the bus");
   }
@@ -282,12 +284,12 @@ int node_main(int argc, char** argv) {
       }
     }
   };
-  node.subscribe<aras::msg::WarningPubSubType>(
-      "aras/warning",
+  node.subscribe(
+      aras::bus::kWarning,
       [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); },
       aras::runtime::Node::Input::kOptional);
-  node.subscribe<aras::msg::HmiCommandPubSubType>(
-      "aras/hmi/command",
+  node.subscribe(
+      aras::bus::kHmiCommand,
       [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); },
       aras::runtime::Node::Input::kOptional);
 

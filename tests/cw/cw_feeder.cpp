@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
     aras::runtime::NodeOptions options = aras::runtime::load_node_options(
         aras::runtime::ConfigNode::from_string("", "(defaults)"), "cw_feeder");
     aras::runtime::Node node(options);
-    auto& state_writer = node.advertise<aras::msg::VehicleStatePubSubType>("aras/state/vehicle");
-    auto& road_writer = node.advertise<aras::msg::RoadAheadPubSubType>("aras/road/ahead");
+    auto& state_writer = node.advertise(aras::bus::kVehicleState);
+    auto& road_writer = node.advertise(aras::bus::kRoadAhead);
     const aras::cw::VehicleParameters vehicle;
     const std::uint64_t start = aras::runtime::monotonic_ns();
     auto position = [&] {

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   try {
     aras::runtime::Node node(aras::runtime::load_node_options(
         aras::runtime::ConfigNode::from_string("", "(defaults)"), "state_feeder"));
-    auto& writer = node.advertise<aras::msg::VehicleStatePubSubType>("aras/state/vehicle");
+    auto& writer = node.advertise(aras::bus::kVehicleState);
     const std::uint64_t start = aras::runtime::monotonic_ns();
     aras::msg::VehicleState state;
     state.valid(true);

@@ -3,6 +3,7 @@ add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_t
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
+  ARAS_TOPIC_PROFILES_FILE="${ARAS_TOPIC_PROFILES}"
   ARAS_VEHICLE_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/vehicle_participant.xml")
 target_link_libraries(runtime_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(runtime_unit_tests PROPERTIES ENVIRONMENT "ARAS_DOMAIN_ID=11")
@@ -28,7 +29,16 @@ endforeach()
 
 add_test(NAME runtime.bus_documentation_matches_code
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bus_doc_test.py
-                 $<TARGET_FILE:aras-topic> ${CMAKE_SOURCE_DIR}/README.md
-                 ${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml)
-set_tests_properties(runtime.bus_documentation_matches_code PROPERTIES
-                     ENVIRONMENT "ARAS_DOMAIN_ID=17" TIMEOUT 60)
+                 ${CMAKE_SOURCE_DIR}/README.md ${ARAS_BUS_TABLE_MARKDOWN})
+set_tests_properties(runtime.bus_documentation_matches_code PROPERTIES TIMEOUT 60)
+
+# A topic paired with another type does not compile: the correct pairing is built with the
+# suite, the wrong one only by the test, which expects the compiler to reject that line.
+add_executable(topic_type_pairing topic_type_pairing.cpp)
+target_link_libraries(topic_type_pairing PRIVATE aras_runtime aras_warnings)
+add_library(topic_type_pairing_wrong OBJECT EXCLUDE_FROM_ALL topic_type_pairing.cpp)
+target_link_libraries(topic_type_pairing_wrong PRIVATE aras_runtime)
+target_compile_definitions(topic_type_pairing_wrong PRIVATE ARAS_WRONG_PAIRING)
+add_test(NAME runtime.wrong_topic_type_pairing_does_not_compile
+         COMMAND sh -c "out=$('${CMAKE_COMMAND}' --build '${CMAKE_BINARY_DIR}' --target topic_type_pairing_wrong 2>&1); code=$?; echo \"$out\" | grep -E 'error' | head -3; [ $code -ne 0 ] && echo \"$out\" | grep -q 'topic_type_pairing.cpp:8:.*error'")
+set_tests_properties(runtime.wrong_topic_type_pairing_does_not_compile PROPERTIES TIMEOUT 120)

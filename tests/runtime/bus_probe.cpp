@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
 
   Node node(options);
   if (mode == "pub") {
-    auto& imu = node.advertise<aras::msg::ImuPubSubType>("aras/sensor/imu");
+    auto& imu = node.advertise(aras::bus::kImu);
     aras::msg::Imu sample;
     sample.rates_valid(true);
     sample.accel_valid(true);
@@ -56,7 +56,7 @@ int run(int argc, char** argv) {
       imu.publish(sample);
     });
   } else if (mode == "sub") {
-    node.subscribe<aras::msg::ImuPubSubType>("aras/sensor/imu", nullptr);
+    node.subscribe(aras::bus::kImu, nullptr);
     node.on_input_change([](const InputStatus& status) {
       std::printf(
           "{\"event\":\"input\",\"stamp_ns\":%llu,\"topic\":\"%s\",\"received\":%s,"

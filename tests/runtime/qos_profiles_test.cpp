@@ -25,6 +25,7 @@ class QosProfiles : public ::testing::Test {
   void SetUp() override {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     ASSERT_EQ(factory->load_XML_profiles_file(ARAS_PROFILES_FILE), ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(factory->load_XML_profiles_file(ARAS_TOPIC_PROFILES_FILE), ReturnCode_t::RETCODE_OK);
   }
 };
 
@@ -32,12 +33,13 @@ TEST_F(QosProfiles, EveryBusTopicHasWriterAndReaderProfilesOfItsClass) {
   NodeOptions options;
   options.component = "qos_test";
   options.dds_profiles_file = ARAS_PROFILES_FILE;
+  options.dds_topic_profiles_file = ARAS_TOPIC_PROFILES_FILE;
   dds::DomainParticipant* participant = create_participant(options);
   ASSERT_NE(participant, nullptr);
   dds::Publisher* publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   dds::Subscriber* subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 
-  for (const TopicInfo& topic : kBusTopics) {
+  for (const TopicInfo& topic : bus::kTopics) {
     SCOPED_TRACE(std::string(topic.name));
     dds::DataWriterQos writer;
     dds::DataReaderQos reader;
@@ -54,7 +56,14 @@ TEST_F(QosProfiles, EveryBusTopicHasWriterAndReaderProfilesOfItsClass) {
     EXPECT_LE(seconds(writer.liveliness().lease_duration),
               seconds(reader.liveliness().lease_duration));
 
-    const double period = 1.0 / topic.rate_hz;
+    // The generated profiles carry the table's deadline, and a periodic topic's deadline gives
+    // its reader 2-3 periods.
+    if (topic.deadline > 0.0) {
+      EXPECT_NEAR(seconds(reader.deadline().period), topic.deadline, 1e-9);
+    } else {
+      EXPECT_EQ(reader.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+    }
+    const double period = topic.rate_hz > 0.0 ? 1.0 / topic.rate_hz : 0.0;
     switch (topic.qos) {
       case QosClass::kPeriodic:
         EXPECT_EQ(writer.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
@@ -65,7 +74,9 @@ TEST_F(QosProfiles, EveryBusTopicHasWriterAndReaderProfilesOfItsClass) {
       case QosClass::kEvent:
         EXPECT_EQ(writer.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
         EXPECT_EQ(reader.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
-        EXPECT_LE(seconds(reader.deadline().period), 3.0 * period + 1e-9);
+        if (topic.deadline > 0.0) {
+          EXPECT_LE(topic.deadline, 3.0 * period + 1e-9);
+        }
         break;
       case QosClass::kHealth:
         EXPECT_EQ(writer.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
@@ -128,6 +139,7 @@ TEST_F(QosProfiles, MissingProfileFileIsAClearError) {
   NodeOptions options;
   options.component = "qos_test";
   options.dds_profiles_file = "/nonexistent/profiles.xml";
+  options.dds_topic_profiles_file = ARAS_TOPIC_PROFILES_FILE;
   try {
     create_participant(options);
     FAIL() << "expected NodeError";

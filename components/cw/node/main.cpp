@@ -128,23 +128,22 @@ int run(int argc, char** argv) {
   aras::cw::CurveWarning warning(options.warning);
 
   aras::runtime::Node node(node_options);
-  auto& preview_writer = node.advertise<aras::msg::PreviewManoeuvrePubSubType>("aras/cw/preview");
-  auto& warning_writer = node.advertise<aras::msg::WarningPubSubType>("aras/warning");
+  auto& preview_writer = node.advertise(aras::bus::kPreview);
+  auto& warning_writer = node.advertise(aras::bus::kWarning);
 
   aras::msg::VehicleState state;
   aras::msg::RoadAhead road;
   bool have_state = false;
   bool have_road = false;
-  auto& state_input = node.subscribe<aras::msg::VehicleStatePubSubType>(
-      "aras/state/vehicle", [&](const aras::msg::VehicleState& sample) {
+  auto& state_input =
+      node.subscribe(aras::bus::kVehicleState, [&](const aras::msg::VehicleState& sample) {
         state = sample;
         have_state = true;
       });
-  auto& road_input = node.subscribe<aras::msg::RoadAheadPubSubType>(
-      "aras/road/ahead", [&](const aras::msg::RoadAhead& sample) {
-        road = sample;
-        have_road = true;
-      });
+  auto& road_input = node.subscribe(aras::bus::kRoadAhead, [&](const aras::msg::RoadAhead& sample) {
+    road = sample;
+    have_road = true;
+  });
 
   aras::cw::RoadAhead road_ahead;
   // The plan's s axis: distance ridden since start (speed integrated over state stamps). The

@@ -62,11 +62,11 @@ int run(int argc, char** argv) {
   aras::road::MapMatcher matcher(map, options.matching);
 
   aras::runtime::Node node(node_options);
-  auto& writer = node.advertise<aras::msg::RoadAheadPubSubType>("aras/road/ahead");
+  auto& writer = node.advertise(aras::bus::kRoadAhead);
   aras::msg::VehicleState state;
   bool have_state = false;
-  auto& state_input = node.subscribe<aras::msg::VehicleStatePubSubType>(
-      "aras/state/vehicle", [&](const aras::msg::VehicleState& sample) {
+  auto& state_input =
+      node.subscribe(aras::bus::kVehicleState, [&](const aras::msg::VehicleState& sample) {
         state = sample;
         have_state = true;
       });

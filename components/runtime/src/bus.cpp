@@ -3,7 +3,7 @@
 namespace aras::runtime {
 
 const TopicInfo* find_bus_topic(std::string_view name) {
-  for (const auto& topic : kBusTopics) {
+  for (const auto& topic : bus::kTopics) {
     if (topic.name == name) return &topic;
   }
   return nullptr;

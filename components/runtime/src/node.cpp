@@ -42,13 +42,20 @@ bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) ==
 
 std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
 
+std::string default_dds_topic_profiles_file() {
+  return generated_config_dir() + "/dds/aras_topics.xml";
+}
+
 NodeOptions load_node_options(const ConfigNode& config, const std::string& component) {
   NodeOptions options;
   options.component = component;
   options.dds_profiles_file = default_dds_profiles_file();
+  options.dds_topic_profiles_file = default_dds_topic_profiles_file();
   if (config.has("node")) {
     const ConfigNode node = config.child("node");
     options.dds_profiles_file = node.text_or("dds_profiles", options.dds_profiles_file);
+    options.dds_topic_profiles_file =
+        node.text_or("dds_topic_profiles", options.dds_topic_profiles_file);
     options.participant_profiles_file =
         node.text_or("dds_participant_profiles", options.participant_profiles_file);
     options.participant_profile =
@@ -60,6 +67,9 @@ NodeOptions load_node_options(const ConfigNode& config, const std::string& compo
   }
   if (const char* file = std::getenv("ARAS_DDS_PROFILES"); file && *file) {
     options.dds_profiles_file = file;
+  }
+  if (const char* file = std::getenv("ARAS_DDS_TOPIC_PROFILES"); file && *file) {
+    options.dds_topic_profiles_file = file;
   }
   if (const char* file = std::getenv("ARAS_DDS_PARTICIPANT_PROFILES"); file && *file) {
     options.participant_profiles_file = file;
@@ -91,6 +101,7 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
       throw NodeError(file + ": cannot load Fast DDS XML profiles");
     }
   };
+  load(options.dds_topic_profiles_file);
   load(options.dds_profiles_file);
   if (!options.participant_profiles_file.empty()) load(options.participant_profiles_file);
   dds::DomainParticipantQos qos;
@@ -202,7 +213,8 @@ Node::Node(NodeOptions options) : options_(std::move(options)), start_ns_(monoto
 
   health_ = std::make_unique<HealthWriter>();
   auto listener = std::make_unique<WriterListener>();
-  auto* writer = create_writer("aras/health", new aras::msg::HealthPubSubType(), listener.get());
+  auto* writer = create_writer(std::string(bus::kHealth.name()), new aras::msg::HealthPubSubType(),
+                               listener.get());
   health_->publisher = std::make_unique<Publisher<aras::msg::HealthPubSubType>>(
       writer, std::move(listener), options_.component);
   health_->sample.component_name(options_.component);
@@ -248,7 +260,8 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   auto* writer = publisher_->create_datawriter_with_profile(dds_topic, topic, listener);
   if (writer == nullptr) {
-    throw NodeError(options_.dds_profiles_file + ": no usable data_writer profile '" + topic + "'");
+    throw NodeError(options_.dds_topic_profiles_file + ": no usable data_writer profile '" + topic +
+                    "'");
   }
   return writer;
 }
@@ -258,7 +271,8 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   auto* reader = subscriber_->create_datareader_with_profile(dds_topic, topic, subscription);
   if (reader == nullptr) {
-    throw NodeError(options_.dds_profiles_file + ": no usable data_reader profile '" + topic + "'");
+    throw NodeError(options_.dds_topic_profiles_file + ": no usable data_reader profile '" + topic +
+                    "'");
   }
   subscription->attach(reader);
 }

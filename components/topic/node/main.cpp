@@ -201,7 +201,7 @@ int run_list(const Arguments& args) {
     }
   }
   if (args.json) {
-    for (const auto& topic : aras::runtime::kBusTopics) {
+    for (const auto& topic : aras::bus::kTopics) {
       JsonWriter out;
       const auto [writers, readers] = counts(std::string(topic.name));
       out.begin_object();
@@ -230,7 +230,7 @@ int run_list(const Arguments& args) {
   }
   std::printf("%-22s %-28s %8s  %-9s %7s %7s  %s\n", "TOPIC", "TYPE", "RATE", "QOS", "WRITERS",
               "READERS", "PRODUCER");
-  for (const auto& topic : aras::runtime::kBusTopics) {
+  for (const auto& topic : aras::bus::kTopics) {
     const auto [writers, readers] = counts(std::string(topic.name));
     std::printf("%-22s %-28s %5.0f Hz  %-9s %7zu %7zu  %s\n", std::string(topic.name).c_str(),
                 std::string(topic.type_name).c_str(), topic.rate_hz,

@@ -1,39 +1,37 @@
-// The ARAS bus: every public topic, its IDL type, producer, nominal rate and QoS class. This table
-// and config/dds/aras_profiles.xml (one writer and one reader profile per topic, named after the
-// topic) are the bus's definition; tests/runtime/qos_profiles_test.cpp checks that they agree.
+// The ARAS bus as the code sees it: what a topic is (TopicInfo), a topic bound to its IDL type
+// (Topic<PubSubType>), and the table generated from idl/bus.yaml (aras::bus::kTopics and one typed
+// constant per topic, aras::bus::kImu ...). No DDS header: cores and tools may use it.
 #pragma once
 
-#include <array>
 #include <string_view>
 
 namespace aras::runtime {
 
 enum class QosClass {
-  kPeriodic,  // sensor and state streams: best effort, keep last 1, deadline 2-3 periods
-  kEvent,     // plans, warnings, commands: reliable, keep last 1, deadline where periodic
+  kPeriodic,  // sensor and state streams: best effort, keep last 1
+  kEvent,     // plans, warnings, commands, simulated time: reliable, keep last 1 per instance
   kHealth,    // health and availability: reliable, transient local, keep last 1 per instance
 };
 
 struct TopicInfo {
-  std::string_view name;       // DDS topic name, also the name of its XML QoS profiles
-  std::string_view type_name;  // fully qualified IDL type
-  std::string_view producer;   // component that writes it
-  double rate_hz;              // nominal publication rate [Hz], 0 = on change
+  std::string_view name;       // DDS topic name, also the name of its XML QoS profiles [-]
+  std::string_view type_name;  // fully qualified IDL type, e.g. "aras::msg::Imu" [-]
+  std::string_view idl_file;   // the idl/ file that defines it [-]
+  std::string_view key;        // the type's @key member, empty if unkeyed [-]
+  std::string_view producer;   // component(s) that write it [-]
+  double rate_hz;              // nominal publication rate, 0 = not periodic [Hz]
   QosClass qos;
+  double deadline;  // reader and writer deadline, 0 = none [s]
 };
 
-inline constexpr std::array<TopicInfo, 10> kBusTopics{{
-    {"aras/sensor/imu", "aras::msg::Imu", "gateway", 100.0, QosClass::kPeriodic},
-    {"aras/sensor/gnss", "aras::msg::Gnss", "gateway", 10.0, QosClass::kPeriodic},
-    {"aras/sensor/vehicle", "aras::msg::VehicleSensors", "gateway", 50.0, QosClass::kPeriodic},
-    {"aras/sensor/radar", "aras::msg::Radar", "gateway", 20.0, QosClass::kPeriodic},
-    {"aras/state/vehicle", "aras::msg::VehicleState", "fusion", 100.0, QosClass::kPeriodic},
-    {"aras/road/ahead", "aras::msg::RoadAhead", "road", 10.0, QosClass::kPeriodic},
-    {"aras/cw/preview", "aras::msg::PreviewManoeuvre", "cw", 10.0, QosClass::kEvent},
-    {"aras/warning", "aras::msg::Warning", "cw, speed alert, fcw", 10.0, QosClass::kEvent},
-    {"aras/hmi/command", "aras::msg::HmiCommand", "hmi", 10.0, QosClass::kEvent},
-    {"aras/health", "aras::msg::Health", "every node", 1.0, QosClass::kHealth},
-}};
+// A bus topic bound to the fastddsgen PubSubType of its IDL struct: Node::advertise(topic) and
+// Node::subscribe(topic, ...) deduce the sample type from it, so a topic cannot be paired with
+// another type.
+template <class PubSubType>
+struct Topic {
+  const TopicInfo* info;
+  constexpr std::string_view name() const { return info->name; }
+};
 
 // nullptr when `name` is not a bus topic.
 const TopicInfo* find_bus_topic(std::string_view name);
@@ -41,3 +39,5 @@ const TopicInfo* find_bus_topic(std::string_view name);
 std::string_view to_string(QosClass qos);
 
 }  // namespace aras::runtime
+
+#include "aras/bus/topics.hpp"  // generated from idl/bus.yaml

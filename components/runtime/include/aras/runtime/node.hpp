@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "aras/runtime/bus.hpp"
 #include "aras/runtime/clock.hpp"
 #include "aras/runtime/config.hpp"
 #include "aras/runtime/health.hpp"
@@ -40,7 +41,9 @@ class NodeError : public std::runtime_error {
 
 struct NodeOptions {
   std::string component;          // health key and Header::source, e.g. "cw" [-]
-  std::string dds_profiles_file;  // Fast DDS XML profiles: topic QoS and default participant [path]
+  std::string dds_profiles_file;  // Fast DDS XML: the default participant and transports [path]
+  // Fast DDS XML: one writer and one reader profile per topic, generated from idl/bus.yaml [path]
+  std::string dds_topic_profiles_file;
   // Optional second XML file loaded after the first, holding the participant profile of a real
   // ECU network (config/dds/vehicle_participant.xml); empty = none [path].
   std::string participant_profiles_file;
@@ -51,15 +54,16 @@ struct NodeOptions {
 };
 
 // Reads the optional `node:` section of a component's YAML (keys dds_profiles,
-// dds_participant_profiles, dds_participant_profile, domain_id, health_period, startup_timeout).
-// The environment overrides the DDS choices (ARAS_DDS_PROFILES, ARAS_DDS_PARTICIPANT_PROFILES,
-// ARAS_DDS_PARTICIPANT_PROFILE, ARAS_DOMAIN_ID) so that tests and each ECU's systemd units can
-// pick them per process.
+// dds_topic_profiles, dds_participant_profiles, dds_participant_profile, domain_id,
+// health_period, startup_timeout). The environment overrides the DDS choices (ARAS_DDS_PROFILES,
+// ARAS_DDS_TOPIC_PROFILES, ARAS_DDS_PARTICIPANT_PROFILES, ARAS_DDS_PARTICIPANT_PROFILE,
+// ARAS_DOMAIN_ID) so that tests and each ECU's systemd units can pick them per process.
 NodeOptions load_node_options(const ConfigNode& config, const std::string& component);
 
-// The profile file used when neither config nor environment names one: config/dds/ of the
-// installation, else of the source tree this binary was built from.
+// The profile files used when neither config nor environment names them: config/dds/ of the
+// installation, else of the source tree (participant) and build tree (topics) of this binary.
 std::string default_dds_profiles_file();
+std::string default_dds_topic_profiles_file();
 
 // Loads the XML profiles and creates a participant named "aras/<component>" from the participant
 // profile. Nodes call it through Node; tools that are not nodes (aras-topic) call it directly.
@@ -195,10 +199,11 @@ class Node {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
+  // A writer of `topic` (aras::bus::kImu ...), with the QoS profile named after it.
   template <class PubSubType>
-  Publisher<PubSubType>& advertise(const std::string& topic) {
+  Publisher<PubSubType>& advertise(const Topic<PubSubType>& topic) {
     auto listener = std::make_unique<WriterListener>();
-    auto* writer = create_writer(topic, new PubSubType(), listener.get());
+    auto* writer = create_writer(std::string(topic.name()), new PubSubType(), listener.get());
     auto publisher =
         std::make_unique<Publisher<PubSubType>>(writer, std::move(listener), options_.component);
     auto& ref = *publisher;
@@ -210,15 +215,17 @@ class Node {
   // that may have no producer) are reported in aras/health but do not change its state.
   enum class Input { kRequired, kOptional };
 
-  // The callback runs on the spin() thread for every valid sample.
+  // A reader of `topic` with the QoS profile named after it; the callback runs on the spin()
+  // thread for every valid sample.
   template <class PubSubType>
-  Subscription<PubSubType>& subscribe(const std::string& topic,
+  Subscription<PubSubType>& subscribe(const Topic<PubSubType>& topic,
                                       typename Subscription<PubSubType>::Callback on_sample,
                                       Input role = Input::kRequired) {
+    const std::string name(topic.name());
     auto subscription = std::make_unique<Subscription<PubSubType>>(
-        topic, start_ns_, options_.startup_timeout, [this] { wake(); }, std::move(on_sample));
+        name, start_ns_, options_.startup_timeout, [this] { wake(); }, std::move(on_sample));
     auto& ref = *subscription;
-    create_reader(topic, new PubSubType(), subscription.get());
+    create_reader(name, new PubSubType(), subscription.get());
     subscriptions_.push_back(std::move(subscription));
     required_.push_back(role == Input::kRequired);
     return ref;

@@ -8,6 +8,10 @@ namespace aras::runtime {
 // binary was built from, so that build-tree binaries run without installing.
 std::string config_dir();
 
+// Where the configuration the build generates is (config/dds/aras_topics.xml, from idl/bus.yaml):
+// the installation's when present, else the build tree this binary was built in.
+std::string generated_config_dir();
+
 // A node's command line, `PROGRAM [--config FILE]`: FILE, or config_dir()/default_file.
 // Anything else throws ConfigError with a one-line usage message.
 std::string node_config_file(int argc, char** argv, const std::string& default_file);

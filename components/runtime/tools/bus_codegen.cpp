@@ -1,0 +1,314 @@
+// aras-bus-codegen: idl/bus.yaml -> the typed topic header, the topics' Fast DDS QoS profiles and
+// the README's bus table. Runs at build time; a bad table is a one-line "file: key: problem" error
+// and exit code 2, so the build stops there instead of producing a bus that disagrees with itself.
+//   aras-bus-codegen BUS_YAML IDL_DIR OUT_HEADER OUT_XML OUT_MARKDOWN
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct TableError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct QosClassRow {
+  std::string name, about, reliability, durability;
+  int depth = 1;
+};
+
+struct TopicRow {
+  std::string topic, constant, type, idl, key, producer, rate_note, qos;
+  double rate = 0.0;      // [Hz]
+  double deadline = 0.0;  // [s], 0 = none
+};
+
+struct Table {
+  double lease = 0.0;         // [s]
+  double announcement = 0.0;  // [s]
+  std::vector<QosClassRow> classes;
+  std::vector<TopicRow> topics;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::string text(const YAML::Node& node, const std::string& key, const std::string& where,
+                   bool required = true) const {
+    const YAML::Node value = node[key];
+    if (!value) {
+      if (required) fail(where + "." + key, "missing");
+      return "";
+    }
+    if (!value.IsScalar()) fail(where + "." + key, "not a single value");
+    return value.Scalar();
+  }
+  double number(const YAML::Node& node, const std::string& key, const std::string& where,
+                double min, double max, bool required = true) const {
+    const std::string value = text(node, key, where, required);
+    if (value.empty()) return 0.0;
+    std::size_t used = 0;
+    double parsed = 0.0;
+    try {
+      parsed = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || !std::isfinite(parsed)) fail(where + "." + key, "not a number");
+    if (parsed < min || parsed > max) {
+      fail(where + "." + key, value + " outside [" + format(min) + ", " + format(max) + "]");
+    }
+    return parsed;
+  }
+  void only(const YAML::Node& node, const std::set<std::string>& keys,
+            const std::string& where) const {
+    if (!node.IsMap()) fail(where, "not a mapping");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (!keys.count(key)) fail(where + "." + key, "unknown key");
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw TableError(file_ + ": " + key + ": " + problem);
+  }
+  static std::string format(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TableError(path + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Table load_table(const std::string& file, const std::string& idl_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw TableError(file + ": " + e.what());
+  }
+  const Reader r(file);
+  r.only(root, {"liveliness", "qos_classes", "topics"}, "bus");
+  Table table;
+  const YAML::Node liveliness = root["liveliness"];
+  r.only(liveliness, {"lease_duration", "announcement_period"}, "liveliness");
+  table.lease = r.number(liveliness, "lease_duration", "liveliness", 0.01, 60.0);
+  table.announcement =
+      r.number(liveliness, "announcement_period", "liveliness", 0.001, table.lease);
+
+  // The C++ side knows exactly these classes (runtime::QosClass).
+  const std::vector<std::string> known = {"periodic", "event", "health"};
+  const YAML::Node classes = root["qos_classes"];
+  r.only(classes, {known.begin(), known.end()}, "qos_classes");
+  for (const std::string& name : known) {
+    const std::string where = "qos_classes." + name;
+    if (!classes[name]) r.fail(where, "missing");
+    r.only(classes[name], {"about", "reliability", "durability", "depth"}, where);
+    QosClassRow row;
+    row.name = name;
+    row.about = r.text(classes[name], "about", where);
+    row.reliability = r.text(classes[name], "reliability", where);
+    if (row.reliability != "BEST_EFFORT" && row.reliability != "RELIABLE") {
+      r.fail(where + ".reliability", "'" + row.reliability + "' is not BEST_EFFORT or RELIABLE");
+    }
+    row.durability = r.text(classes[name], "durability", where);
+    if (row.durability != "VOLATILE" && row.durability != "TRANSIENT_LOCAL") {
+      r.fail(where + ".durability", "'" + row.durability + "' is not VOLATILE or TRANSIENT_LOCAL");
+    }
+    row.depth = static_cast<int>(r.number(classes[name], "depth", where, 1, 1000));
+    table.classes.push_back(row);
+  }
+
+  const YAML::Node topics = root["topics"];
+  if (!topics || !topics.IsSequence() || topics.size() == 0) r.fail("topics", "not a list");
+  std::map<std::string, std::string> idl_text;
+  std::set<std::string> names, constants;
+  const std::regex constant_form("k[A-Z][A-Za-z0-9]*");
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const YAML::Node t = topics[i];
+    std::string where = "topics[" + std::to_string(i) + "]";
+    r.only(t,
+           {"topic", "constant", "type", "idl", "key", "producer", "rate", "rate_note", "qos",
+            "deadline"},
+           where);
+    TopicRow row;
+    row.topic = r.text(t, "topic", where);
+    where = "topics." + row.topic;
+    if (row.topic.rfind("aras/", 0) != 0) r.fail(where, "topic names start with aras/");
+    if (!names.insert(row.topic).second) r.fail(where, "listed twice");
+    row.constant = r.text(t, "constant", where);
+    if (!std::regex_match(row.constant, constant_form)) {
+      r.fail(where + ".constant", "'" + row.constant + "' is not of the form kName");
+    }
+    if (!constants.insert(row.constant).second) r.fail(where + ".constant", "used twice");
+    row.type = r.text(t, "type", where);
+    row.idl = r.text(t, "idl", where);
+    if (!idl_text.count(row.idl)) idl_text[row.idl] = read_file(idl_dir + "/" + row.idl);
+    if (!std::regex_search(idl_text[row.idl], std::regex("\\bstruct\\s+" + row.type + "\\s*\\{"))) {
+      r.fail(where + ".type", "no struct " + row.type + " in " + idl_dir + "/" + row.idl);
+    }
+    row.key = r.text(t, "key", where, false);
+    if (!row.key.empty() &&
+        !std::regex_search(idl_text[row.idl], std::regex("@key\\s+\\w+\\s+" + row.key + "\\s*;"))) {
+      r.fail(where + ".key", "no @key member " + row.key + " in " + row.idl);
+    }
+    row.producer = r.text(t, "producer", where);
+    row.rate = r.number(t, "rate", where, 0.0, 100000.0);
+    row.rate_note = r.text(t, "rate_note", where, false);
+    row.qos = r.text(t, "qos", where);
+    if (std::find(known.begin(), known.end(), row.qos) == known.end()) {
+      r.fail(where + ".qos", "'" + row.qos + "' is not periodic, event or health");
+    }
+    row.deadline = r.number(t, "deadline", where, 0.001, 3600.0, false);
+    table.topics.push_back(row);
+  }
+  return table;
+}
+
+const QosClassRow& class_of(const Table& table, const std::string& name) {
+  for (const auto& c : table.classes) {
+    if (c.name == name) return c;
+  }
+  throw TableError("no QoS class " + name);
+}
+
+std::string qos_enum(const std::string& name) {
+  if (name == "periodic") return "kPeriodic";
+  if (name == "event") return "kEvent";
+  return "kHealth";
+}
+
+std::string header(const Table& table) {
+  std::ostringstream out;
+  out << "// Generated by aras-bus-codegen from idl/bus.yaml: edit that file, not this one.\n"
+         "#pragma once\n\n#include <array>\n\n#include \"aras/runtime/bus.hpp\"\n\n"
+         "namespace aras::msg {\n";
+  std::set<std::string> declared;
+  for (const auto& t : table.topics) {
+    if (declared.insert(t.type).second) out << "class " << t.type << "PubSubType;\n";
+  }
+  out << "}  // namespace aras::msg\n\nnamespace aras::bus {\n\n"
+      << "inline constexpr std::array<runtime::TopicInfo, " << table.topics.size()
+      << "> kTopics{{\n";
+  for (const auto& t : table.topics) {
+    out << "    {\"" << t.topic << "\", \"aras::msg::" << t.type << "\", \"" << t.idl << "\", \""
+        << t.key << "\", \"" << t.producer << "\", " << Reader::format(t.rate)
+        << ", runtime::QosClass::" << qos_enum(t.qos) << ", " << Reader::format(t.deadline)
+        << "},\n";
+  }
+  out << "}};\n\n";
+  for (std::size_t i = 0; i < table.topics.size(); ++i) {
+    const auto& t = table.topics[i];
+    out << "// " << t.topic << "\ninline constexpr runtime::Topic<msg::" << t.type << "PubSubType> "
+        << t.constant << "{&kTopics[" << i << "]};\n";
+  }
+  out << "\n}  // namespace aras::bus\n";
+  return out.str();
+}
+
+std::string duration(double seconds) {
+  const auto ns = static_cast<long long>(std::llround(seconds * 1e9));
+  return "<sec>" + std::to_string(ns / 1000000000) + "</sec><nanosec>" +
+         std::to_string(ns % 1000000000) + "</nanosec>";
+}
+
+std::string profiles(const Table& table) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<!-- Generated by aras-bus-codegen from idl/bus.yaml: edit that file, not this one.\n"
+         "     One data_writer and one data_reader profile per bus topic, named after the topic;\n"
+         "     the participant and its transports are in aras_profiles.xml. -->\n"
+         "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n  <profiles>\n";
+  for (const auto& t : table.topics) {
+    const QosClassRow& c = class_of(table, t.qos);
+    out << "\n    <!-- " << t.topic << ": " << t.qos << ", " << Reader::format(t.rate)
+        << " Hz, from " << t.producer << " -->\n";
+    for (const std::string kind : {"data_writer", "data_reader"}) {
+      out << "    <" << kind << " profile_name=\"" << t.topic << "\">\n"
+          << "      <topic><historyQos><kind>KEEP_LAST</kind><depth>" << c.depth
+          << "</depth></historyQos></topic>\n      <qos>\n"
+          << "        <reliability><kind>" << c.reliability << "</kind></reliability>\n"
+          << "        <durability><kind>" << c.durability << "</kind></durability>\n";
+      if (t.deadline > 0.0) {
+        out << "        <deadline><period>" << duration(t.deadline) << "</period></deadline>\n";
+      }
+      out << "        <liveliness><kind>AUTOMATIC</kind><lease_duration>" << duration(table.lease)
+          << "</lease_duration>";
+      if (kind == "data_writer") {
+        out << "<announcement_period>" << duration(table.announcement) << "</announcement_period>";
+      }
+      out << "</liveliness>\n      </qos>\n    </" << kind << ">\n";
+    }
+  }
+  out << "  </profiles>\n</dds>\n";
+  return out.str();
+}
+
+std::string markdown(const Table& table) {
+  std::ostringstream out;
+  out << "| topic | type (idl/) | producer | rate | QoS class | deadline |\n"
+         "|---|---|---|---|---|---|\n";
+  for (const auto& t : table.topics) {
+    out << "| `" << t.topic << "` | `" << t.type << "` (" << t.idl << ")";
+    if (!t.key.empty()) out << ", keyed by `" << t.key << "`";
+    out << " | " << t.producer << " | ";
+    out << (t.rate > 0.0 ? Reader::format(t.rate) + " Hz" : std::string("—"));
+    if (!t.rate_note.empty()) out << (t.rate > 0.0 ? " " : "") << "(" << t.rate_note << ")";
+    out << " | " << t.qos << " | ";
+    out << (t.deadline > 0.0 ? Reader::format(t.deadline * 1000.0) + " ms" : std::string("—"))
+        << " |\n";
+  }
+  return out.str();
+}
+
+// Writes only when the content changed, so that an unchanged table rebuilds nothing.
+void write_if_changed(const std::string& path, const std::string& content) {
+  {
+    std::ifstream in(path);
+    std::stringstream old;
+    if (in) old << in.rdbuf();
+    if (in && old.str() == content) return;
+  }
+  std::ofstream out(path);
+  if (!(out << content)) throw TableError(path + ": cannot write");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 6) {
+    std::fprintf(stderr,
+                 "usage: aras-bus-codegen BUS_YAML IDL_DIR OUT_HEADER OUT_XML OUT_MARKDOWN\n");
+    return 2;
+  }
+  try {
+    const Table table = load_table(argv[1], argv[2]);
+    write_if_changed(argv[3], header(table));
+    write_if_changed(argv[4], profiles(table));
+    write_if_changed(argv[5], markdown(table));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aras-bus-codegen: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
