@@ -42,3 +42,14 @@ target_compile_definitions(topic_type_pairing_wrong PRIVATE ARAS_WRONG_PAIRING)
 add_test(NAME runtime.wrong_topic_type_pairing_does_not_compile
          COMMAND sh -c "out=$('${CMAKE_COMMAND}' --build '${CMAKE_BINARY_DIR}' --target topic_type_pairing_wrong 2>&1); code=$?; echo \"$out\" | grep -E 'error' | head -3; [ $code -ne 0 ] && echo \"$out\" | grep -q 'topic_type_pairing.cpp:8:.*error'")
 set_tests_properties(runtime.wrong_topic_type_pairing_does_not_compile PROPERTIES TIMEOUT 120)
+
+# Another supplier's participant that registers none of our types (Fast DDS only, no aras_idl)
+# must survive discovering our endpoints.
+add_executable(foreign_participant foreign_participant.cpp)
+target_link_libraries(foreign_participant PRIVATE fastrtps fastcdr Threads::Threads aras_warnings)
+add_test(NAME runtime.foreign_participant_survives_our_bus
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foreign_participant_test.py
+                 $<TARGET_FILE:foreign_participant> $<TARGET_FILE:bus_probe>
+                 $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml)
+set_tests_properties(runtime.foreign_participant_survives_our_bus PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "ARAS_DOMAIN_ID=18")

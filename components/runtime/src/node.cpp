@@ -36,6 +36,20 @@ aras::msg::HealthState to_idl(HealthState state) {
   return aras::msg::HEALTH_STATE_FAULT;
 }
 
+}  // namespace
+
+void without_type_objects(dds::TypeSupport& support) {
+  // Fast DDS 2.9.1 builds the complete type of every remote endpoint whose discovery data
+  // carries a TypeObject, and crashes (issue #3296) on a sequence of a struct it has not
+  // registered (Health's sequence<InputStatus>): any other supplier's process on the domain that
+  // has not registered our types would die on discovering us. Endpoints then match by type name
+  // alone; our own tools take the types from the IDL (register_all_types).
+  support->auto_fill_type_object(false);
+  support->auto_fill_type_information(false);
+}
+
+namespace {
+
 bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) == 0; }
 
 }  // namespace
@@ -243,6 +257,7 @@ void Node::signal_loop() {
 
 dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataType* type) {
   dds::TypeSupport support(type);
+  without_type_objects(support);
   if (participant_->find_type(support.get_type_name()).empty()) {
     support.register_type(participant_);
   }

@@ -254,6 +254,7 @@ class DynamicReader {
     if (!type_) throw std::runtime_error("no type information for " + std::string(info->type_name));
     participant_ = aras::runtime::create_participant(participant_options(args));
     dds::TypeSupport support(new types::DynamicPubSubType(type_));
+    aras::runtime::without_type_objects(support);
     support.register_type(participant_);
     topic_ =
         participant_->create_topic(args.topic, support.get_type_name(), dds::TOPIC_QOS_DEFAULT);

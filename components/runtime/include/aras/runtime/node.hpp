@@ -71,6 +71,10 @@ eprosima::fastdds::dds::DomainParticipant* create_participant(
     const NodeOptions& options,
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
+// Every type the runtime registers goes without its TypeObject and TypeInformation in discovery:
+// they crash other Fast DDS 2.9 participants that have not registered our types (see node.cpp).
+void without_type_objects(eprosima::fastdds::dds::TypeSupport& support);
+
 class Node;
 
 // Counts what a writer offers; Fast DDS 2.9.1 needs a listener on every writer that has a finite
