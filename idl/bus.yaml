@@ -125,3 +125,20 @@ topics:
     rate: 1
     rate_note: and on change
     qos: health
+  - topic: aras/clock
+    constant: kClock
+    type: Clock
+    idl: clock.idl
+    producer: simulator, replayer, aras-clock
+    rate: 0
+    rate_note: each simulation step
+    qos: event
+  - topic: aras/clock/ack
+    constant: kClockAck
+    type: ClockAck
+    idl: clock.idl
+    key: participant
+    producer: every lockstep node
+    rate: 0
+    rate_note: each step
+    qos: event

@@ -2,14 +2,13 @@
 // (for bench work). Entered from node/main.cpp when --decode is given.
 //   aras-gateway --decode --dbc FILE --can URL [--count N] [--timeout S] [--fast]
 // Every frame gets a line: its signals when it decodes, E2E-checks and lies inside the DBC
-// ranges, else "valid": false with the reason. Bad arguments: one line, exit 2.
+// ranges, else "valid": false with the reason. Bad arguments, DBC or URL: one line, exit 2.
 #include "decode.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -18,6 +17,7 @@
 #include "aras/gateway/e2e.hpp"
 #include "aras/gateway/frame_check.hpp"
 #include "aras/gateway/signal_codec.hpp"
+#include "aras/runtime/cli.hpp"
 #include "aras/runtime/json_writer.hpp"
 
 namespace {
@@ -27,65 +27,29 @@ using namespace aras::gateway;
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+}  // namespace
 
-constexpr const char* kUsage =
-    "usage: aras-gateway --decode --dbc FILE --can URL [--count N] [--timeout S] [--fast]\n"
-    "       URL: socketcan:IFNAME | udp-multicast://GROUP:PORT | candump:FILE\n";
-
-int run(int argc, char** argv) {
-  bool decode = false, fast = false;
-  std::string dbc_file, url;
-  std::optional<long> count;
-  std::optional<double> timeout;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(arg + ": missing value");
-      return argv[++i];
-    };
-    if (arg == "--decode") {
-      decode = true;
-    } else if (arg == "--fast") {
-      fast = true;
-    } else if (arg == "--dbc") {
-      dbc_file = value();
-    } else if (arg == "--can") {
-      url = value();
-    } else if (arg == "--count") {
-      const std::string text = value();
-      char* end = nullptr;
-      count = std::strtol(text.c_str(), &end, 10);
-      if (*end != '\0' || *count <= 0)
-        throw UsageError("--count: '" + text + "' is not a positive integer");
-    } else if (arg == "--timeout") {
-      const std::string text = value();
-      char* end = nullptr;
-      timeout = std::strtod(text.c_str(), &end);
-      if (*end != '\0' || !(*timeout > 0))
-        throw UsageError("--timeout: '" + text + "' is not a positive number");
-    } else {
-      throw UsageError("unknown option " + arg);
-    }
+int decode_main(const DecodeArguments& args) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (args.dbc_file.empty() || args.can_url.empty()) {
+    throw aras::runtime::UserError("--decode needs --dbc FILE and --can URL");
   }
-  if (!decode) throw UsageError("--decode expected");
-  if (dbc_file.empty() || url.empty()) throw UsageError("--decode needs --dbc FILE and --can URL");
-
-  const Dbc dbc = load_dbc(dbc_file);
+  const Dbc dbc = load_dbc(args.dbc_file);
   CanBusOptions options;
-  options.replay_realtime = !fast;
-  const auto bus = open_can_bus(url, options);
+  options.replay_realtime = !args.fast;
+  const auto bus = open_can_bus(args.can_url, options);
   E2eChecker checker;
   std::vector<DecodedSignal> decoded;
-  long printed = 0;
+  std::int64_t printed = 0;
   const auto start = std::chrono::steady_clock::now();
-  while (!g_stop && (!count || printed < *count)) {
-    if (timeout && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-                       *timeout) {
-      std::fprintf(stderr, "aras-gateway: %ld of %ld frames within %.1f s\n", printed,
-                   count.value_or(0), *timeout);
+  while (!g_stop && (!args.count || printed < *args.count)) {
+    if (args.timeout &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            *args.timeout) {
+      std::fprintf(stderr, "aras-gateway: %lld of %lld frames within %.1f s\n",
+                   static_cast<long long>(printed), static_cast<long long>(args.count.value_or(0)),
+                   *args.timeout);
       return 1;
     }
     CanFrame frame;
@@ -128,21 +92,14 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
-
-int decode_main(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const DbcError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 2;
-  } catch (const CanBusError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 2;
-  }
+void add_decode_options(CLI::App& app, CLI::Option* decode, DecodeArguments& args) {
+  app.add_option("--count", args.count, "exit 0 after N frames")
+      ->type_name("N")
+      ->check(aras::runtime::integer_in(1, 1'000'000'000'000))
+      ->needs(decode);
+  app.add_option("--timeout", args.timeout, "exit 1 unless N frames arrive within S [s]")
+      ->type_name("S")
+      ->check(aras::runtime::positive())
+      ->needs(decode);
+  app.add_flag("--fast", args.fast, "replay a candump log flat out")->needs(decode);
 }

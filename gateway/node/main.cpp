@@ -9,7 +9,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <deque>
 #include <fstream>
 #include <functional>
@@ -28,8 +27,8 @@
 #include "aras/msg/hmiPubSubTypes.h"
 #include "aras/msg/sensorPubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
+#include "aras/runtime/cli.hpp"
 #include "aras/runtime/node.hpp"
-#include "aras/runtime/paths.hpp"
 #include "decode.hpp"
 
 namespace {
@@ -118,7 +117,6 @@ SensorTopic make_sensor_topic(aras::runtime::Node& node,
   auto& writer = node.advertise(topic);
   auto sample = std::make_shared<typename PubSubType::type>();
   return {[&writer, sample, &setters](const TopicSample& s) {
-    sample->header().stamp_ns(0);
     for (const auto& [field, value] : s.values) setters.at(field)(*sample, value);
     for (const auto& [field, valid] : s.validity) setters.at(field)(*sample, valid ? 1.0 : 0.0);
     writer.publish(*sample);
@@ -152,29 +150,23 @@ std::map<std::string, FieldValue> hmi_fields(const aras::msg::HmiCommand& c) {
           {"helmet_vibration", c.helmet_vibration()}};
 }
 
-int node_main(int argc, char** argv) {
-  std::string config_file = aras::runtime::config_dir() + "/can/gateway.yaml";
-  std::string can_url, dbc_file, record_file;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc)
-      throw ConfigError(
-          "unknown argument '" + arg +
-          "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
-    const std::string value = argv[++i];
-    if (arg == "--config")
-      config_file = value;
-    else if (arg == "--can")
-      can_url = value;
-    else if (arg == "--dbc")
-      dbc_file = value;
-    else if (arg == "--record")
-      record_file = value;
-    else
-      throw ConfigError(
-          "unknown argument '" + arg +
-          "' (usage: aras-gateway --config FILE [--can URL] [--dbc FILE] [--record FILE])");
-  }
+constexpr const char* kUsage =
+    "usage: aras-gateway [--config FILE] [--can URL] [--dbc FILE] [--record FILE]\n"
+    "       aras-gateway --decode --dbc FILE --can URL [--count N] [--timeout S] [--fast]\n"
+    "URL: socketcan:IFNAME | udp-multicast://GROUP:PORT | candump:FILE\n"
+    "--decode: the bench mode, frames decoded by the DBC as JSON lines, no DDS";
+
+struct Arguments {
+  bool decode = false;
+  std::string config_file;
+  std::string record_file;
+  DecodeArguments frames;  // --dbc, --can (the node's override of its config) and --decode's
+};
+
+int node_main(const Arguments& args) {
+  const std::string& config_file = args.config_file;
+  std::string can_url = args.frames.can_url, dbc_file = args.frames.dbc_file;
+  const std::string& record_file = args.record_file;
   const ConfigNode config = ConfigNode::load_file(config_file);
   const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
   if (dbc_file.empty()) {
@@ -287,11 +279,11 @@ int node_main(int argc, char** argv) {
   node.subscribe(
       aras::bus::kWarning,
       [&](const aras::msg::Warning& w) { transmit("aras/warning", warning_fields(w)); },
-      aras::runtime::Node::Input::kOptional);
+      aras::runtime::Node::InputRole::kOptional);
   node.subscribe(
       aras::bus::kHmiCommand,
       [&](const aras::msg::HmiCommand& c) { transmit("aras/hmi/command", hmi_fields(c)); },
-      aras::runtime::Node::Input::kOptional);
+      aras::runtime::Node::InputRole::kOptional);
 
   std::uint64_t reported_drops = 0;
   node.every(0.002, [&] {
@@ -340,22 +332,18 @@ int node_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--decode") == 0) return decode_main(argc, argv);
-  }
-  try {
-    return node_main(argc, argv);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 2;
-  } catch (const DbcError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 2;
-  } catch (const CanBusError& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aras-gateway: %s\n", e.what());
-    return 1;
-  }
+  Arguments args;
+  const auto app = aras::runtime::make_cli("aras-gateway", kUsage);
+  CLI::Option* decode = app->add_flag("--decode", args.decode, "the bench mode (see above)");
+  aras::runtime::add_config_option(*app, args.config_file, "can/gateway.yaml")->excludes(decode);
+  app->add_option("--can", args.frames.can_url, "CAN interface (default: the config's can)")
+      ->type_name("URL");
+  app->add_option("--dbc", args.frames.dbc_file, "CAN database (default: the config's dbc)")
+      ->type_name("FILE");
+  app->add_option("--record", args.record_file, "write every frame received to FILE (candump)")
+      ->type_name("FILE")
+      ->excludes(decode);
+  add_decode_options(*app, decode, args.frames);
+  return aras::runtime::run_cli(
+      *app, argc, argv, [&] { return args.decode ? decode_main(args.frames) : node_main(args); });
 }

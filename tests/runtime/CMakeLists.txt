@@ -1,4 +1,5 @@
-add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp
+add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp clock_test.cpp
+                                  node_loop_test.cpp serialized_test.cpp log_test.cpp
                                   json_writer_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
@@ -53,3 +54,35 @@ add_test(NAME runtime.foreign_participant_survives_our_bus
                  $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml)
 set_tests_properties(runtime.foreign_participant_survives_our_bus PROPERTIES TIMEOUT 120
                      ENVIRONMENT "ARAS_DOMAIN_ID=18")
+
+add_executable(lockstep_rider lockstep_rider.cpp)
+target_link_libraries(lockstep_rider PRIVATE aras_runtime aras_warnings)
+# Lockstep behaviour: judged in simulated time, so it may run beside anything (it runs a CPU hog
+# of its own); a lockstep_timeout short enough that the failing participant is named quickly.
+add_test(NAME runtime.lockstep_chain_is_deterministic
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_test.py
+                 $<TARGET_FILE:aras-clock> $<TARGET_FILE:lockstep_rider>
+                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw>)
+set_tests_properties(runtime.lockstep_chain_is_deterministic PROPERTIES TIMEOUT 900
+                     ENVIRONMENT "ARAS_DOMAIN_ID=19")
+
+add_test(NAME runtime.two_writers_of_one_instance_are_a_fault
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/duplicate_writer_test.py
+                 $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-topic>)
+set_tests_properties(runtime.two_writers_of_one_instance_are_a_fault PROPERTIES TIMEOUT 90
+                     ENVIRONMENT "ARAS_DOMAIN_ID=24")
+
+# The command lines (cli.hpp, run_node.hpp): unit tests of the parser's error style, and every
+# converted program's --help and one-line, exit-2 errors for a bad flag, a missing value and a
+# stray word.
+add_executable(cli_unit_tests cli_test.cpp)
+target_link_libraries(cli_unit_tests PRIVATE aras_config GTest::gtest_main aras_warnings)
+gtest_discover_tests(cli_unit_tests TEST_PREFIX cli.)
+add_test(NAME runtime.cli_of_every_program
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
+                 $<TARGET_FILE:aras-topic> $<TARGET_FILE:aras-road> $<TARGET_FILE:aras-road-node>
+                 $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-clock> $<TARGET_FILE:bus_probe>
+                 $<TARGET_FILE:state_feeder> $<TARGET_FILE:lockstep_rider>
+                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-speed-alert>)
+set_tests_properties(runtime.cli_of_every_program PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "ARAS_DOMAIN_ID=25")

@@ -5,10 +5,10 @@
 // Both exit 2 with a one-line error on a bad configuration, before joining the bus.
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "aras/msg/sensorPubSubTypes.h"
+#include "aras/runtime/cli.hpp"
 #include "aras/runtime/node.hpp"
 
 namespace {
@@ -17,25 +17,7 @@ using aras::runtime::ConfigNode;
 using aras::runtime::InputStatus;
 using aras::runtime::Node;
 
-int run(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: bus_probe pub|sub [--rate HZ] [--config FILE]\n");
-    return 2;
-  }
-  const std::string mode = argv[1];
-  double rate = 100.0;
-  std::string config_file;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--rate" && i + 1 < argc) {
-      rate = std::atof(argv[++i]);
-    } else if (arg == "--config" && i + 1 < argc) {
-      config_file = argv[++i];
-    } else {
-      std::fprintf(stderr, "bus_probe: unknown argument %s\n", arg.c_str());
-      return 2;
-    }
-  }
+int run(const std::string& mode, double rate, const std::string& config_file) {
   const ConfigNode config = config_file.empty() ? ConfigNode::from_string("", "(defaults)")
                                                 : ConfigNode::load_file(config_file);
   auto options = aras::runtime::load_node_options(config, "probe_" + mode);
@@ -50,12 +32,11 @@ int run(int argc, char** argv) {
     node.every(1.0 / rate, [&] {
       const double t =
           aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
-      sample.header().stamp_ns(0);
       sample.yaw_rate(0.2 * std::sin(t));
       sample.accel_z(9.81);
       imu.publish(sample);
     });
-  } else if (mode == "sub") {
+  } else {
     node.subscribe(aras::bus::kImu, nullptr);
     node.on_input_change([](const InputStatus& status) {
       std::printf(
@@ -67,9 +48,6 @@ int run(int argc, char** argv) {
           static_cast<unsigned long long>(status.samples));
       std::fflush(stdout);
     });
-  } else {
-    std::fprintf(stderr, "bus_probe: unknown mode %s\n", mode.c_str());
-    return 2;
   }
   std::printf("{\"event\":\"ready\",\"stamp_ns\":%llu}\n",
               static_cast<unsigned long long>(aras::runtime::monotonic_ns()));
@@ -82,13 +60,15 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const aras::runtime::ConfigError& e) {
-    std::fprintf(stderr, "bus_probe: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bus_probe: %s\n", e.what());
-    return 1;
-  }
+  double rate = 100.0;  // [Hz]
+  std::string config_file;
+  const auto app =
+      aras::runtime::make_cli("bus_probe", "usage: bus_probe pub|sub [--rate HZ] [--config FILE]");
+  app->add_option("--config", config_file, "a node: section (default: none)")->type_name("FILE");
+  CLI::App* pub = app->add_subcommand("pub", "publish aras/sensor/imu");
+  pub->add_option("--rate", rate, "[Hz]")->type_name("HZ")->check(aras::runtime::positive());
+  app->add_subcommand("sub", "print the freshness changes of aras/sensor/imu");
+  return aras::runtime::run_cli(*app, argc, argv, [&] {
+    return run(app->get_subcommands().front()->get_name(), rate, config_file);
+  });
 }

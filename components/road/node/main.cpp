@@ -3,20 +3,19 @@
 // rate; valid = false (and health DEGRADED) while the state is stale or the vehicle is off the map.
 //   aras-road-node [--config FILE]   (default: config/road/road.yaml)
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "aras/msg/roadPubSubTypes.h"
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/road/map.hpp"
 #include "aras/road/map_matcher.hpp"
+#include "aras/road/options.hpp"
 #include "aras/road/road_ahead.hpp"
 #include "aras/runtime/node.hpp"
-#include "aras/runtime/paths.hpp"
+#include "aras/runtime/run_node.hpp"
 
 namespace {
 
-using aras::runtime::ConfigError;
 using aras::runtime::ConfigNode;
 using aras::runtime::HealthState;
 
@@ -27,17 +26,14 @@ struct RoadNodeOptions {
   aras::road::MatchOptions matching;
 };
 
-RoadNodeOptions load_options(const ConfigNode& config, const std::string& config_file) {
+RoadNodeOptions load_options(const ConfigNode& config) {
   RoadNodeOptions o;
   o.map_file = config.text("map");
   if (!o.map_file.empty() && o.map_file[0] != '/') {
-    o.map_file = config_file.substr(0, config_file.find_last_of('/') + 1) + o.map_file;
+    o.map_file = config.file().substr(0, config.file().find_last_of('/') + 1) + o.map_file;
   }
   o.rate = config.number("rate", 1.0, 100.0);
-  const ConfigNode ahead = config.child("ahead");
-  o.ahead.length = ahead.number("length", 50.0, 5000.0);
-  o.ahead.step = ahead.number("step", 0.1, 50.0);
-  o.ahead.curve_curvature = ahead.number("curve_curvature", 1e-5, 1.0);
+  o.ahead = aras::road::load_road_ahead_options(config.child("ahead"));
   const ConfigNode m = config.child("matching");
   o.matching.max_off_lane = m.number("max_off_lane", 0.0, 20.0);
   o.matching.max_heading_error = m.number("max_heading_error", 0.05, 3.2);
@@ -49,13 +45,12 @@ RoadNodeOptions load_options(const ConfigNode& config, const std::string& config
   return o;
 }
 
-// Speed limits on the bus are finite: 0 where none is set or there is none.
-double bus_speed_limit(double limit) { return std::isfinite(limit) ? limit : 0.0; }
+// On the bus +infinity is "no limit", as in the map, and 0 "not known" (idl/road.idl): no real
+// limit is 0, whereas a NaN would slip through a careless reader's comparisons unnoticed.
+double bus_speed_limit(double limit) { return std::isnan(limit) ? 0.0 : limit; }
 
-int run(int argc, char** argv) {
-  const std::string config_file = aras::runtime::node_config_file(argc, argv, "road/road.yaml");
-  const ConfigNode config = ConfigNode::load_file(config_file);
-  const RoadNodeOptions options = load_options(config, config_file);
+int run(const ConfigNode& config) {
+  const RoadNodeOptions options = load_options(config);
   const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "road");
   config.finish();
   const aras::road::Map map = aras::road::load_opendrive(options.map_file);
@@ -75,7 +70,7 @@ int run(int argc, char** argv) {
   std::vector<double> kappa, b_left, b_right, limits;
   node.every(1.0 / options.rate, [&] {
     // The road ahead is valid for the position it was matched from: the state's stamp.
-    out.header().stamp_ns(have_state ? state.header().stamp_ns() : 0);
+    const std::uint64_t stamp = have_state ? state.header().stamp_ns() : node.now_ns();
     out.sample_spacing(options.ahead.step);
     std::string why;
     aras::road::MapMatch match;
@@ -95,7 +90,7 @@ int run(int argc, char** argv) {
       out.b_right().clear();
       out.speed_limit().clear();
       out.distance_to_next_curve(-1.0);
-      writer.publish(out);
+      writer.publish(out, stamp);
       node.set_health(HealthState::kDegraded, why);
       return;
     }
@@ -119,7 +114,7 @@ int run(int argc, char** argv) {
     out.b_right(b_right);
     out.speed_limit(limits);
     out.distance_to_next_curve(ahead.next_curve_start);
-    writer.publish(out);
+    writer.publish(out, stamp);
     node.set_health(HealthState::kOk, ahead.dead_end ? "road ahead ends within the horizon" : "");
   });
   return node.spin();
@@ -128,16 +123,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
-    return 2;
-  } catch (const aras::road::MapError& e) {
-    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aras-road-node: %s\n", e.what());
-    return 1;
-  }
+  return aras::runtime::run_node(argc, argv, "aras-road-node", "road/road.yaml", run);
 }

@@ -2,10 +2,10 @@
 //   aras-road info --xodr FILE
 //   aras-road sample --xodr FILE [--road ID] --step M [--lane ID]
 //   aras-road ahead --xodr FILE --road ID --s S [--lane ID] --length L --step M
-// CSV on stdout, SI units, nan where a value is undefined. Bad arguments: one line, exit 2.
+// CSV on stdout, SI units, nan where a value is undefined. Bad arguments or a bad map: one line,
+// exit 2.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <optional>
 #include <set>
@@ -15,76 +15,24 @@
 #include "aras/road/geometry.hpp"
 #include "aras/road/map.hpp"
 #include "aras/road/road_ahead.hpp"
+#include "aras/runtime/cli.hpp"
 
 namespace {
 
 using namespace aras::road;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 constexpr const char* kUsage =
     "usage: aras-road info --xodr FILE\n"
     "       aras-road sample --xodr FILE [--road ID] --step M [--lane ID]\n"
-    "       aras-road ahead --xodr FILE --road ID --s S [--lane ID] --length L --step M\n";
+    "       aras-road ahead --xodr FILE --road ID --s S [--lane ID] --length L --step M";
 
 struct Arguments {
   std::string command;
   std::string xodr;
   std::optional<std::string> road;
   std::optional<int> lane;
-  std::optional<double> s, step, length;
+  double s = 0.0, step = 0.0, length = 0.0;  // [m]
 };
-
-double parse_number(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-    throw UsageError(flag + ": '" + text + "' is not a number");
-  }
-  return value;
-}
-
-Arguments parse(int argc, char** argv) {
-  if (argc < 2) throw UsageError("missing command");
-  Arguments args;
-  args.command = argv[1];
-  if (args.command != "info" && args.command != "sample" && args.command != "ahead") {
-    throw UsageError("unknown command '" + args.command + "'");
-  }
-  for (int i = 2; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (i + 1 >= argc) throw UsageError(flag + ": missing value");
-    const std::string value = argv[++i];
-    if (flag == "--xodr") {
-      args.xodr = value;
-    } else if (flag == "--road") {
-      args.road = value;
-    } else if (flag == "--lane") {
-      const double lane = parse_number(flag, value);
-      if (lane != std::floor(lane) || lane == 0.0)
-        throw UsageError("--lane: '" + value + "' is not a non-zero lane id");
-      args.lane = static_cast<int>(lane);
-    } else if (flag == "--s") {
-      args.s = parse_number(flag, value);
-    } else if (flag == "--step") {
-      args.step = parse_number(flag, value);
-      if (*args.step <= 0.0) throw UsageError("--step: must be positive");
-    } else if (flag == "--length") {
-      args.length = parse_number(flag, value);
-      if (*args.length <= 0.0) throw UsageError("--length: must be positive");
-    } else {
-      throw UsageError("unknown option " + flag);
-    }
-  }
-  if (args.xodr.empty()) throw UsageError("--xodr FILE is required");
-  if (args.command == "sample" && !args.step) throw UsageError("sample needs --step");
-  if (args.command == "ahead" && (!args.road || !args.s || !args.length || !args.step)) {
-    throw UsageError("ahead needs --road, --s, --length and --step");
-  }
-  return args;
-}
 
 void print_number(double value, bool last = false) {
   if (std::isnan(value)) {
@@ -215,29 +163,28 @@ void sample_road(const Road& road, double step, const std::optional<int>& lane) 
   }
 }
 
-int run(int argc, char** argv) {
-  const Arguments args = parse(argc, argv);
+int run(const Arguments& args) {
   const Map map = load_opendrive(args.xodr);
   if (args.road && map.find_road(*args.road) == nullptr) {
-    throw UsageError("--road: no road '" + *args.road + "' in " + args.xodr);
+    throw aras::runtime::UserError("--road: no road '" + *args.road + "' in " + args.xodr);
   }
   if (args.command == "info") return run_info(map, args.xodr);
   if (args.command == "sample") {
     std::printf("road_id,s,x,y,hdg,kappa,b_left,b_right,speed_limit\n");
     for (const Road& road : map.roads) {
-      if (!args.road || road.id == *args.road) sample_road(road, *args.step, args.lane);
+      if (!args.road || road.id == *args.road) sample_road(road, args.step, args.lane);
     }
     return 0;
   }
   const Road& road = map.road(*args.road);
-  if (*args.s < 0.0 || *args.s > road.length) {
-    throw UsageError("--s: " + std::to_string(*args.s) + " is off road " + road.id + " (0.." +
-                     std::to_string(road.length) + ")");
+  if (args.s < 0.0 || args.s > road.length) {
+    throw aras::runtime::UserError("--s: " + std::to_string(args.s) + " is off road " + road.id +
+                                   " (0.." + std::to_string(road.length) + ")");
   }
-  LanePosition start{&road, args.lane ? *args.lane : default_lane(road, *args.s), *args.s};
+  LanePosition start{&road, args.lane ? *args.lane : default_lane(road, args.s), args.s};
   RoadAheadOptions options;
-  options.length = *args.length;
-  options.step = *args.step;
+  options.length = args.length;
+  options.step = args.step;
   const RoadAhead ahead = road_ahead(map, start, options);
   std::printf("distance,road_id,lane_id,s,kappa,b_left,b_right,speed_limit\n");
   for (const AheadSample& sample : ahead.samples) {
@@ -257,13 +204,43 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "aras-road: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const MapError& e) {
-    std::fprintf(stderr, "aras-road: %s\n", e.what());
-    return 2;
+  const auto app = aras::runtime::make_cli("aras-road", kUsage);
+  Arguments args;
+  CLI::App* info =
+      app->add_subcommand("info", "roads, lengths, geometries, junctions, speed limits");
+  CLI::App* sample = app->add_subcommand("sample", "CSV along the reference line or a lane");
+  CLI::App* ahead = app->add_subcommand("ahead", "CSV along the driven lane ahead");
+  for (CLI::App* command : {info, sample, ahead}) {
+    command->add_option("--xodr", args.xodr, "OpenDRIVE file")->type_name("FILE")->required();
   }
+  sample->add_option("--road", args.road, "only this road (default: every road)")->type_name("ID");
+  ahead->add_option("--road", args.road, "the road to start on")->type_name("ID")->required();
+  ahead->add_option("--s", args.s, "where to start on it [m]")
+      ->type_name("S")
+      ->required()
+      ->check(aras::runtime::any_number());
+  ahead->add_option("--length", args.length, "how far ahead [m]")
+      ->type_name("L")
+      ->required()
+      ->check(aras::runtime::positive());
+  for (CLI::App* command : {sample, ahead}) {
+    command->add_option("--step", args.step, "sample spacing [m]")
+        ->type_name("M")
+        ->required()
+        ->check(aras::runtime::positive());
+  }
+  sample->add_option("--lane", args.lane, "a lane's centre line (default: the reference line)");
+  ahead->add_option("--lane", args.lane, "the driven lane (default: the right-hand driving lane)");
+  for (CLI::App* command : {sample, ahead}) {
+    command->get_option("--lane")
+        ->type_name("ID")
+        ->check(aras::runtime::integer_in(-1000, 1000))
+        ->check([](const std::string& text) {
+          return std::stoi(text) == 0 ? std::string("0 is not a lane id") : std::string();
+        });
+  }
+  return aras::runtime::run_cli(*app, argc, argv, [&] {
+    args.command = app->get_subcommands().front()->get_name();
+    return run(args);
+  });
 }

@@ -2,17 +2,16 @@
 
 #include <pthread.h>
 #include <systemd/sd-daemon.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <csignal>
-#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "aras/msg/healthPubSubTypes.h"
-#include "aras/msg/register_all_types.hpp"
-#include "aras/runtime/paths.hpp"
+#include "node_private.hpp"
 
 namespace aras::runtime {
 
@@ -21,6 +20,10 @@ namespace dds = eprosima::fastdds::dds;
 namespace {
 
 constexpr std::int64_t kInputCheckPeriodNs = 20'000'000;  // start-up timeouts are timed by this
+
+// Lockstep readers and writers keep what a step produces until the step that consumes it: a
+// peer may publish several samples of one topic while this node is still busy.
+constexpr std::int32_t kLockstepHistoryDepth = 64;
 
 aras::msg::HealthState to_idl(HealthState state) {
   switch (state) {
@@ -36,172 +39,6 @@ aras::msg::HealthState to_idl(HealthState state) {
   return aras::msg::HEALTH_STATE_FAULT;
 }
 
-}  // namespace
-
-void without_type_objects(dds::TypeSupport& support) {
-  // Fast DDS 2.9.1 builds the complete type of every remote endpoint whose discovery data
-  // carries a TypeObject, and crashes (issue #3296) on a sequence of a struct it has not
-  // registered (Health's sequence<InputStatus>): any other supplier's process on the domain that
-  // has not registered our types would die on discovering us. Endpoints then match by type name
-  // alone; our own tools take the types from the IDL (register_all_types).
-  support->auto_fill_type_object(false);
-  support->auto_fill_type_information(false);
-}
-
-namespace {
-
-bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) == 0; }
-
-}  // namespace
-
-std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
-
-std::string default_dds_topic_profiles_file() {
-  return generated_config_dir() + "/dds/aras_topics.xml";
-}
-
-NodeOptions load_node_options(const ConfigNode& config, const std::string& component) {
-  NodeOptions options;
-  options.component = component;
-  options.dds_profiles_file = default_dds_profiles_file();
-  options.dds_topic_profiles_file = default_dds_topic_profiles_file();
-  if (config.has("node")) {
-    const ConfigNode node = config.child("node");
-    options.dds_profiles_file = node.text_or("dds_profiles", options.dds_profiles_file);
-    options.dds_topic_profiles_file =
-        node.text_or("dds_topic_profiles", options.dds_topic_profiles_file);
-    options.participant_profiles_file =
-        node.text_or("dds_participant_profiles", options.participant_profiles_file);
-    options.participant_profile =
-        node.text_or("dds_participant_profile", options.participant_profile);
-    options.domain_id = static_cast<std::uint32_t>(node.integer_or("domain_id", 0, 0, 232));
-    options.health_period = node.number_or("health_period", options.health_period, 0.05, 60.0);
-    options.startup_timeout =
-        node.number_or("startup_timeout", options.startup_timeout, 0.01, 600.0);
-  }
-  if (const char* file = std::getenv("ARAS_DDS_PROFILES"); file && *file) {
-    options.dds_profiles_file = file;
-  }
-  if (const char* file = std::getenv("ARAS_DDS_TOPIC_PROFILES"); file && *file) {
-    options.dds_topic_profiles_file = file;
-  }
-  if (const char* file = std::getenv("ARAS_DDS_PARTICIPANT_PROFILES"); file && *file) {
-    options.participant_profiles_file = file;
-  }
-  if (const char* name = std::getenv("ARAS_DDS_PARTICIPANT_PROFILE"); name && *name) {
-    options.participant_profile = name;
-  }
-  if (const char* domain = std::getenv("ARAS_DOMAIN_ID"); domain && *domain) {
-    char* end = nullptr;
-    const long value = std::strtol(domain, &end, 10);
-    if (*end != '\0' || value < 0 || value > 232) {
-      throw ConfigError(std::string("ARAS_DOMAIN_ID: '") + domain + "' is not a domain id 0..232");
-    }
-    options.domain_id = static_cast<std::uint32_t>(value);
-  }
-  return options;
-}
-
-dds::DomainParticipant* create_participant(const NodeOptions& options,
-                                           dds::DomainParticipantListener* listener) {
-  // Writers announce their types' TypeObjects, and Fast DDS 2.9's discovery threads resolve them
-  // in the process-wide TypeObjectFactory, where the generated types otherwise register lazily,
-  // concurrently, and sometimes not at all: a remote sequence type it has not seen crashes it.
-  // Registering every bus type before the participant exists closes both holes.
-  aras::msg::register_all_types();
-  auto* factory = dds::DomainParticipantFactory::get_instance();
-  const auto load = [factory](const std::string& file) {
-    if (!file_exists(file) || factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
-      throw NodeError(file + ": cannot load Fast DDS XML profiles");
-    }
-  };
-  load(options.dds_topic_profiles_file);
-  load(options.dds_profiles_file);
-  if (!options.participant_profiles_file.empty()) load(options.participant_profiles_file);
-  dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw NodeError(options.dds_profiles_file + ": no participant profile '" +
-                    options.participant_profile + "'");
-  }
-  qos.name("aras/" + options.component);
-  auto* participant = factory->create_participant(options.domain_id, qos, listener);
-  if (participant == nullptr) {
-    throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
-                    " with profile '" + options.participant_profile + "' of " +
-                    options.dds_profiles_file);
-  }
-  return participant;
-}
-
-// ---------------------------------------------------------------------------------------------
-// SubscriptionBase: DDS listener threads record, the node thread applies.
-
-SubscriptionBase::SubscriptionBase(std::string topic, std::uint64_t start_ns,
-                                   double startup_timeout, std::function<void()> wake)
-    : monitor_(std::move(topic), start_ns, startup_timeout), wake_(std::move(wake)) {}
-
-void SubscriptionBase::on_data_available(dds::DataReader*) {
-  data_.store(true);
-  pending_.store(true);
-  wake_();
-}
-
-void SubscriptionBase::on_requested_deadline_missed(
-    dds::DataReader*, const dds::RequestedDeadlineMissedStatus& status) {
-  missed_.fetch_add(static_cast<std::uint32_t>(status.total_count_change));
-  pending_.store(true);
-  wake_();
-}
-
-void SubscriptionBase::on_liveliness_changed(dds::DataReader*,
-                                             const dds::LivelinessChangedStatus& status) {
-  alive_writers_.store(status.alive_count);
-  writers_changed_.store(true);
-  pending_.store(true);
-  wake_();
-}
-
-void SubscriptionBase::on_subscription_matched(dds::DataReader*,
-                                               const dds::SubscriptionMatchedStatus& status) {
-  matched_writers_.store(status.current_count);
-  writers_changed_.store(true);
-  pending_.store(true);
-  wake_();
-}
-
-bool SubscriptionBase::process() {
-  if (!pending_.exchange(false)) return false;
-  const std::uint64_t now = monotonic_ns();
-  if (writers_changed_.exchange(false)) {
-    // A writer counts once it is matched and its liveliness is asserted; either going away
-    // (lease expiry of a killed process, or an orderly unmatch) loses it.
-    const std::int32_t live = std::min(alive_writers_.load(), matched_writers_.load());
-    monitor_.on_writers(static_cast<std::uint32_t>(std::max(live, 0)));
-  }
-  // Misses first: samples taken in the same pass arrived after them and make the input fresh.
-  if (const std::uint32_t missed = missed_.exchange(0); missed > 0) {
-    monitor_.on_deadline_missed(missed);
-  }
-  if (data_.exchange(false)) take_samples(now);
-  return true;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Health writer.
-
-struct Node::HealthWriter {
-  std::unique_ptr<Publisher<aras::msg::HealthPubSubType>> publisher;
-  aras::msg::Health sample;
-  HealthReport last;
-  std::uint64_t last_publish_ns = 0;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Node.
-
-namespace {
-
 sigset_t termination_signals() {
   sigset_t set;
   sigemptyset(&set);
@@ -210,9 +47,35 @@ sigset_t termination_signals() {
   return set;
 }
 
+// Simulated time changes what the XML profiles say in code, the same for every topic: DDS
+// deadlines would fire on the wall clock (the node's monitors judge ages on its own clock
+// instead), and lockstep delivery must lose nothing, so it is reliable with room for a step.
+template <class Qos>
+void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
+  if (!simulated) return;
+  qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  if (!lockstep) return;
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = kLockstepHistoryDepth;
+}
+
 }  // namespace
 
-Node::Node(NodeOptions options) : options_(std::move(options)), start_ns_(monotonic_ns()) {
+Node::Node(NodeOptions options) : Node(std::move(options), std::nullopt) {}
+
+Node::Node(NodeOptions options, const ClockOwnerOptions& owner)
+    : Node(std::move(options), [&] {
+        if (!(owner.step > 0.0) || owner.duration < 0.0 || owner.real_time_factor < 0.0) {
+          throw NodeError("clock owner: step must be > 0 s, duration and real-time factor >= 0");
+        }
+        return std::optional<ClockOwnerOptions>(owner);
+      }()) {}
+
+Node::Node(NodeOptions options, std::optional<ClockOwnerOptions> owner)
+    : options_(std::move(options)),
+      clock_(owner ? ClockMode::kOwner : options_.clock),
+      owner_(std::move(owner)) {
   // Block the termination signals before Fast DDS starts its threads, so that they inherit the
   // mask and only signal_loop() sees SIGINT/SIGTERM.
   const sigset_t signals = termination_signals();
@@ -227,21 +90,28 @@ Node::Node(NodeOptions options) : options_(std::move(options)), start_ns_(monoto
 
   health_ = std::make_unique<HealthWriter>();
   auto listener = std::make_unique<WriterListener>();
-  auto* writer = create_writer(std::string(bus::kHealth.name()), new aras::msg::HealthPubSubType(),
-                               listener.get());
+  const std::string health_topic(bus::kHealth.name());
+  auto* writer = create_writer(health_topic, new aras::msg::HealthPubSubType(), listener.get());
   health_->publisher = std::make_unique<Publisher<aras::msg::HealthPubSubType>>(
-      writer, std::move(listener), options_.component);
+      writer, std::move(listener), options_.component, health_topic, clock_);
   health_->sample.component_name(options_.component);
+  health_->sample.clock(to_string(clock_.mode()));
 
+  if (clock_.simulated()) sim_ = std::make_unique<SimulatedTime>(*this);
   signal_thread_ = std::thread([this] { signal_loop(); });
 }
 
 Node::~Node() {
   request_stop();
+  if (worker_.joinable()) {
+    job_wakeup_.notify_all();
+    worker_.join();
+  }
   if (signal_thread_.joinable()) {
     pthread_kill(signal_thread_.native_handle(), SIGTERM);
     signal_thread_.join();
   }
+  // Entities first: their listeners (subscriptions) must outlive them.
   if (participant_ != nullptr) {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
@@ -258,8 +128,14 @@ void Node::signal_loop() {
 dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataType* type) {
   dds::TypeSupport support(type);
   without_type_objects(support);
-  if (participant_->find_type(support.get_type_name()).empty()) {
+  const dds::TypeSupport registered = participant_->find_type(support.get_type_name());
+  if (registered.empty()) {
     support.register_type(participant_);
+  } else if ((dynamic_cast<SerializedPubSubType*>(registered.get()) == nullptr) !=
+             (dynamic_cast<SerializedPubSubType*>(support.get()) == nullptr)) {
+    // A participant has one type per name: its samples are either typed or serialized.
+    throw NodeError(topic + ": " + support.get_type_name() +
+                    " is used both typed and serialized in one node");
   }
   if (auto* existing = dynamic_cast<dds::Topic*>(participant_->lookup_topicdescription(topic))) {
     return existing;
@@ -273,7 +149,12 @@ dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataT
 dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataType* type,
                                      dds::DataWriterListener* listener) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
-  auto* writer = publisher_->create_datawriter_with_profile(dds_topic, topic, listener);
+  dds::DataWriterQos qos;
+  dds::DataWriter* writer = nullptr;
+  if (publisher_->get_datawriter_qos_from_profile(topic, qos) == ReturnCode_t::RETCODE_OK) {
+    adapt_to_clock(qos, clock_.simulated(), lockstep());
+    writer = publisher_->create_datawriter(dds_topic, qos, listener);
+  }
   if (writer == nullptr) {
     throw NodeError(options_.dds_topic_profiles_file + ": no usable data_writer profile '" + topic +
                     "'");
@@ -284,7 +165,12 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
 void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
                          SubscriptionBase* subscription) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
-  auto* reader = subscriber_->create_datareader_with_profile(dds_topic, topic, subscription);
+  dds::DataReaderQos qos;
+  dds::DataReader* reader = nullptr;
+  if (subscriber_->get_datareader_qos_from_profile(topic, qos) == ReturnCode_t::RETCODE_OK) {
+    adapt_to_clock(qos, clock_.simulated(), lockstep());
+    reader = subscriber_->create_datareader(dds_topic, qos, subscription);
+  }
   if (reader == nullptr) {
     throw NodeError(options_.dds_topic_profiles_file + ": no usable data_reader profile '" + topic +
                     "'");
@@ -292,10 +178,22 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   subscription->attach(reader);
 }
 
+double Node::liveness_window(const TopicInfo& topic) {
+  const double period = topic.rate_hz > 0.0 ? 1.0 / topic.rate_hz : 1.0;
+  return std::max(topic.deadline, 2.5 * period);
+}
+
+bool Node::lockstep() const {
+  return clock_.mode() == ClockMode::kLockstep || (owner_ && owner_->lockstep);
+}
+
 void Node::every(double period, std::function<void()> callback) {
   const auto period_ns = s_to_ns(period);
-  timers_.push_back(
-      {period_ns, monotonic_ns() + static_cast<std::uint64_t>(period_ns), std::move(callback)});
+  if (period_ns <= 0) throw NodeError("every(): period must be > 0 s");
+  // Simulated timers start on their grid at the first step (run_step()).
+  const std::uint64_t first =
+      clock_.simulated() ? 0 : monotonic_ns() + static_cast<std::uint64_t>(period_ns);
+  timers_.push_back({period_ns, first, std::move(callback)});
 }
 
 void Node::set_health(HealthState state, const std::string& reason) {
@@ -312,17 +210,81 @@ void Node::wake() {
   wakeup_.notify_one();
 }
 
+void Node::wait_until(std::uint64_t until_ns) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::uint64_t now = monotonic_ns();
+  if (!woken_ && until_ns > now && !stop_.load()) {
+    wakeup_.wait_for(lock, std::chrono::nanoseconds(until_ns - now), [this] { return woken_; });
+  }
+  woken_ = false;
+}
+
 void Node::request_stop() {
   stop_.store(true);
   wake();
+  job_wakeup_.notify_all();
 }
 
-void Node::process_inputs() {
-  const std::uint64_t now = monotonic_ns();
+void Node::post(std::function<void()> task) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    posted_.push_back(std::move(task));
+    woken_ = true;
+  }
+  wakeup_.notify_one();
+}
+
+void Node::run_posted() {
+  std::vector<std::function<void()>> tasks;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tasks.swap(posted_);
+  }
+  for (auto& task : tasks) task();
+}
+
+bool Node::start_job(std::function<void()> job, std::function<void()> done) {
+  if (job_running_.exchange(true)) return false;
+  {
+    std::lock_guard<std::mutex> lock(job_mutex_);
+    job_ = std::move(job);
+    job_done_ = std::move(done);
+  }
+  if (!worker_.joinable()) worker_ = std::thread([this] { worker_loop(); });
+  job_wakeup_.notify_one();
+  return true;
+}
+
+void Node::worker_loop() {
+  // The worker inherits the blocked termination signals from the constructor's thread.
+  while (true) {
+    std::function<void()> job;
+    std::function<void()> done;
+    {
+      std::unique_lock<std::mutex> lock(job_mutex_);
+      job_wakeup_.wait(lock, [this] { return job_ || stop_.load(); });
+      if (stop_.load()) return;
+      job.swap(job_);
+      done.swap(job_done_);
+    }
+    job();
+    post([this, done = std::move(done)] {
+      job_running_.store(false);
+      if (done) done();
+    });
+  }
+}
+
+void Node::take_inputs() {
+  for (auto& subscription : subscriptions_) subscription->process();
+  for (auto& mirror : mirrors_) mirror.reader->process();
+}
+
+void Node::assess_inputs() {
+  const std::uint64_t now = clock_.now_ns();
   last_inputs_.resize(subscriptions_.size());
   bool changed = false;
   for (std::size_t i = 0; i < subscriptions_.size(); ++i) {
-    subscriptions_[i]->process();
     InputStatus status = subscriptions_[i]->monitor().status(now);
     InputStatus& last = last_inputs_[i];
     const bool differs = status.stale != last.stale || status.reason != last.reason ||
@@ -333,7 +295,31 @@ void Node::process_inputs() {
       if (on_input_change_) on_input_change_(last);
     }
   }
+  std::string conflict;
+  for (const auto& mirror : mirrors_) {
+    for (const auto& instance : mirror.reader->instances()) {
+      if (instance.writers < 2 || !mirror.publisher->instances().count(instance.instance)) continue;
+      conflict = mirror.publisher->topic() + ": another live writer publishes " +
+                 (instance.instance.empty() ? std::string("it") : instance.instance) + " too";
+    }
+  }
+  if (conflict != writer_conflict_) {
+    writer_conflict_ = conflict;
+    changed = true;
+  }
   if (changed) publish_health(false);
+}
+
+void Node::run_timers() {
+  const std::uint64_t now = clock_.now_ns();
+  for (auto& timer : timers_) {
+    if (now < timer.next_ns) continue;
+    // Keep the phase; after an overrun skip the missed ticks instead of bursting.
+    timer.next_ns += static_cast<std::uint64_t>(timer.period_ns);
+    if (timer.next_ns <= now) timer.next_ns = now + static_cast<std::uint64_t>(timer.period_ns);
+    timer.callback();
+    if (stop_.load()) return;
+  }
 }
 
 void Node::publish_health(bool force) {
@@ -341,14 +327,16 @@ void Node::publish_health(bool force) {
   for (std::size_t i = 0; i < last_inputs_.size(); ++i) {
     if (required_[i]) required.push_back(last_inputs_[i]);
   }
-  HealthReport report = assess_health(component_state_, component_reason_, required);
+  HealthReport report = writer_conflict_.empty()
+                            ? assess_health(component_state_, component_reason_, required)
+                            : HealthReport{HealthState::kFault, writer_conflict_};
   const bool changed = report.state != health_->last.state || report.reason != health_->last.reason;
   if (!force && !changed) return;
   auto& sample = health_->sample;
-  sample.header().stamp_ns(0);
   sample.state(to_idl(report.state));
   sample.reason(report.reason);
   sample.drops(drops_);
+  sample.realtime_ns(realtime_ns());
   sample.inputs().resize(last_inputs_.size());
   for (std::size_t i = 0; i < last_inputs_.size(); ++i) {
     const InputStatus& in = last_inputs_[i];
@@ -363,53 +351,45 @@ void Node::publish_health(bool force) {
   }
   health_->publisher->publish(sample);
   health_->last = std::move(report);
-  health_->last_publish_ns = monotonic_ns();
 }
 
 int Node::spin() {
-  const std::int64_t health_period_ns = s_to_ns(options_.health_period);
-  std::uint64_t next_health = monotonic_ns();
-
-  std::uint64_t watchdog_usec = 0;
-  std::uint64_t next_watchdog = UINT64_MAX;
-  if (sd_watchdog_enabled(0, &watchdog_usec) > 0 && watchdog_usec > 0) {
-    next_watchdog = monotonic_ns();
-  }
   sd_notify(0, "READY=1");
-
-  while (!stop_.load()) {
-    std::uint64_t now = monotonic_ns();
-    const std::uint64_t next_input_check = now + kInputCheckPeriodNs;
-    process_inputs();
-    for (auto& timer : timers_) {
-      if (now >= timer.next_ns) {
-        // Keep the phase; after an overrun skip the missed ticks instead of bursting.
-        timer.next_ns += static_cast<std::uint64_t>(timer.period_ns);
-        if (timer.next_ns <= now) timer.next_ns = now + static_cast<std::uint64_t>(timer.period_ns);
-        timer.callback();
-        if (stop_.load()) break;
-      }
-    }
-    now = monotonic_ns();
-    if (now >= next_health) {
-      publish_health(true);
-      next_health = now + static_cast<std::uint64_t>(health_period_ns);
-    }
-    if (now >= next_watchdog) {
-      sd_notify(0, "WATCHDOG=1");
-      next_watchdog = now + watchdog_usec * 1000 / 2;
-    }
-
-    std::uint64_t until = std::min({next_input_check, next_health, next_watchdog});
-    for (const auto& timer : timers_) until = std::min(until, timer.next_ns);
-    std::unique_lock<std::mutex> lock(mutex_);
-    now = monotonic_ns();
-    if (!woken_ && until > now && !stop_.load()) {
-      wakeup_.wait_for(lock, std::chrono::nanoseconds(until - now), [this] { return woken_; });
-    }
-    woken_ = false;
+  int code = 0;
+  switch (clock_.mode()) {
+    case ClockMode::kWall:
+      code = spin_wall();
+      break;
+    case ClockMode::kSim:
+    case ClockMode::kLockstep:
+      code = spin_follower();
+      break;
+    case ClockMode::kOwner:
+      code = spin_owner();
+      break;
   }
   sd_notify(0, "STOPPING=1");
+  return code;
+}
+
+int Node::spin_wall() {
+  const std::int64_t health_period_ns = s_to_ns(options_.health_period);
+  Watchdog watchdog;
+  while (!stop_.load()) {
+    const std::uint64_t next_input_check = monotonic_ns() + kInputCheckPeriodNs;
+    run_posted();
+    take_inputs();
+    assess_inputs();
+    run_timers();
+    const std::uint64_t now = monotonic_ns();
+    if (now >= next_health_ns_) {
+      publish_health(true);
+      next_health_ns_ = now + static_cast<std::uint64_t>(health_period_ns);
+    }
+    std::uint64_t until = std::min({next_input_check, next_health_ns_, watchdog.kick()});
+    for (const auto& timer : timers_) until = std::min(until, timer.next_ns);
+    wait_until(until);
+  }
   return 0;
 }
 

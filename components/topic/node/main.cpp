@@ -9,7 +9,6 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -25,6 +24,7 @@
 #include <vector>
 
 #include "aras/runtime/bus.hpp"
+#include "aras/runtime/cli.hpp"
 #include "aras/runtime/clock.hpp"
 #include "aras/runtime/json_writer.hpp"
 #include "aras/runtime/node.hpp"
@@ -41,15 +41,11 @@ using aras::runtime::monotonic_ns;
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 constexpr const char* kUsage =
     "usage: aras-topic list [--wait S] [--json]\n"
     "       aras-topic echo TOPIC [--count N] [--json] [--timeout S]\n"
     "       aras-topic hz TOPIC [--window N] [--duration S] [--json]\n"
-    "common options: --dds-profiles FILE  --domain ID\n";
+    "common options: --dds-profiles FILE  --domain ID";
 
 struct Arguments {
   std::string command;
@@ -64,64 +60,48 @@ struct Arguments {
   std::optional<std::uint32_t> domain;
 };
 
-double parse_number(const std::string& flag, const std::string& text, double min, double max) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(value >= min && value <= max)) {
-    throw UsageError(flag + ": '" + text + "' is not a number in [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "]");
+std::unique_ptr<CLI::App> command_line(Arguments& args) {
+  using aras::runtime::integer_in;
+  using aras::runtime::number_in;
+  auto app = aras::runtime::make_cli("aras-topic", kUsage);
+  app->add_option("--dds-profiles", args.dds_profiles,
+                  "Fast DDS XML profiles (default: "
+                  "$ARAS_DDS_PROFILES, else config/dds/aras_profiles.xml)")
+      ->type_name("FILE");
+  app->add_option("--domain", args.domain, "DDS domain (default: $ARAS_DOMAIN_ID, else 0)")
+      ->type_name("ID")
+      ->check(integer_in(0, 232));
+  CLI::App* list = app->add_subcommand("list", "bus topics with live writer and reader counts");
+  list->add_option("--wait", args.wait, "discovery time [s]")
+      ->type_name("S")
+      ->check(number_in(0.0, 600.0));
+  CLI::App* echo = app->add_subcommand("echo", "print the samples of a topic");
+  echo->add_option("--count", args.count, "stop after N samples")
+      ->type_name("N")
+      ->check(integer_in(1, 1'000'000'000'000));
+  echo->add_option("--timeout", args.timeout, "exit 1 unless N samples arrive within S [s]")
+      ->type_name("S")
+      ->check(number_in(0.0, 1e6));
+  CLI::App* hz = app->add_subcommand("hz", "the rate of a topic, once a second");
+  hz->add_option("--window", args.window, "intervals the rate is measured over")
+      ->type_name("N")
+      ->check(integer_in(1, 1'000'000));
+  hz->add_option("--duration", args.duration, "stop after S [s]")
+      ->type_name("S")
+      ->check(number_in(0.0, 1e6));
+  for (CLI::App* command : {list, echo, hz}) {
+    command->add_flag("--json", args.json, "one JSON object per line");
   }
-  return value;
-}
-
-Arguments parse(int argc, char** argv) {
-  Arguments args;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(arg + ": missing value");
-      return argv[++i];
-    };
-    if (arg == "--json") {
-      args.json = true;
-    } else if (arg == "--count") {
-      args.count = static_cast<std::uint64_t>(parse_number(arg, next(), 1, 1e12));
-    } else if (arg == "--timeout") {
-      args.timeout = parse_number(arg, next(), 0.0, 1e6);
-    } else if (arg == "--duration") {
-      args.duration = parse_number(arg, next(), 0.0, 1e6);
-    } else if (arg == "--wait") {
-      args.wait = parse_number(arg, next(), 0.0, 600.0);
-    } else if (arg == "--window") {
-      args.window = static_cast<std::size_t>(parse_number(arg, next(), 1, 1e6));
-    } else if (arg == "--dds-profiles") {
-      args.dds_profiles = next();
-    } else if (arg == "--domain") {
-      args.domain = static_cast<std::uint32_t>(parse_number(arg, next(), 0, 232));
-    } else if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw UsageError("unknown option " + arg);
-    } else {
-      positional.push_back(arg);
-    }
+  for (CLI::App* command : {echo, hz}) {
+    command->add_option("TOPIC", args.topic, "a topic of the ARAS bus")
+        ->required()
+        ->check([](const std::string& topic) {
+          return aras::runtime::find_bus_topic(topic) != nullptr
+                     ? std::string()
+                     : "'" + topic + "' is not a topic of the ARAS bus (see aras-topic list)";
+        });
   }
-  if (positional.empty()) throw UsageError("missing command");
-  args.command = positional[0];
-  if (args.command == "list") {
-    if (positional.size() != 1) throw UsageError("list takes no topic");
-  } else if (args.command == "echo" || args.command == "hz") {
-    if (positional.size() != 2) throw UsageError(args.command + " needs exactly one TOPIC");
-    args.topic = positional[1];
-    if (aras::runtime::find_bus_topic(args.topic) == nullptr) {
-      throw UsageError("'" + args.topic + "' is not a topic of the ARAS bus (see aras-topic list)");
-    }
-  } else {
-    throw UsageError("unknown command '" + args.command + "'");
-  }
-  return args;
+  return app;
 }
 
 aras::runtime::NodeOptions participant_options(const Arguments& args) {
@@ -366,16 +346,12 @@ int run_hz(const Arguments& args) {
 int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  try {
-    const Arguments args = parse(argc, argv);
+  Arguments args;
+  const auto app = command_line(args);
+  return aras::runtime::run_cli(*app, argc, argv, [&] {
+    args.command = app->get_subcommands().front()->get_name();
     if (args.command == "list") return run_list(args);
     if (args.command == "echo") return run_echo(args);
     return run_hz(args);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "aras-topic: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aras-topic: %s\n", e.what());
-    return 1;
-  }
+  });
 }

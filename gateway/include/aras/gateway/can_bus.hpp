@@ -7,18 +7,18 @@
 
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aras/gateway/can_frame.hpp"
+#include "aras/runtime/user_error.hpp"
 
 namespace aras::gateway {
 
 // A backend that cannot be opened or used: one line naming the URL and the cause.
-class CanBusError : public std::runtime_error {
+class CanBusError : public aras::runtime::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 struct CanBusOptions {

@@ -7,16 +7,17 @@
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "aras/runtime/user_error.hpp"
 
 namespace aras::gateway {
 
 // A DBC that cannot be read: "file:line: what".
-class DbcError : public std::runtime_error {
+class DbcError : public aras::runtime::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 struct DbcSignal {

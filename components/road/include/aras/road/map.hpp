@@ -4,16 +4,17 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "aras/runtime/user_error.hpp"
 
 namespace aras::road {
 
 // Bad map content or a failed look-up: one line naming the road and element.
-class MapError : public std::runtime_error {
+class MapError : public aras::runtime::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 // a + b ds + c ds^2 + d ds^3 with ds = s - s0 (s0 relative to whatever the owner says).
@@ -42,6 +43,8 @@ struct Geometry {
   bool normalized = true;                   // paramPoly3 pRange: p = ds / length, else p = ds
 };
 
+// A speed limit is a value [m/s], or none applies ("no limit": a German motorway), or it is not
+// known (no record, or "undefined"): a speed alert may judge the first two, never the third.
 constexpr double kNoSpeedLimit = std::numeric_limits<double>::infinity();
 constexpr double kUnsetSpeedLimit = std::numeric_limits<double>::quiet_NaN();
 
@@ -77,7 +80,7 @@ struct RoadLink {
 struct RoadTypeRecord {
   double s = 0.0;
   std::string type;
-  double speed_max = kUnsetSpeedLimit;  // [m/s]
+  double speed_max = kUnsetSpeedLimit;  // [m/s], kNoSpeedLimit for "no limit"
 };
 
 struct Road {

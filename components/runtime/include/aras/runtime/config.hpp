@@ -9,16 +9,17 @@
 #include <cstdint>
 #include <memory>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "aras/runtime/user_error.hpp"
 
 namespace aras::runtime {
 
 // One-line, user-facing description of a configuration problem: "file: key: what is wrong".
-class ConfigError : public std::runtime_error {
+class ConfigError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 class ConfigNode {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,20 +21,32 @@ struct InputStatus {
   std::uint64_t samples = 0;          // samples received [-]
   std::uint32_t deadline_misses = 0;  // deadline periods without a sample [-]
   std::uint32_t writers = 0;          // live matched writers [-]
-  std::string reason;                 // why stale, empty when fresh
+  // Two live writers publish one instance (two nodes of one function started by mistake): the
+  // input cannot be trusted at all, so the node is FAULT, not merely DEGRADED [-].
+  bool conflict = false;
+  std::string reason;  // why stale, empty when fresh
 };
 
 // One subscribed topic. A DDS reader's deadline timer only starts with the first sample, so a
-// topic that never arrives is declared stale by the start-up timeout instead.
+// topic that never arrives is declared stale by the start-up timeout instead. In wall time the
+// DDS deadline events decide staleness; in simulated time they would fire on the wrong clock, so
+// the monitor judges the age of the last sample against the topic's deadline itself.
 class InputMonitor {
  public:
-  InputMonitor(std::string topic, std::uint64_t start_ns, double startup_timeout);
+  // `deadline` [s] > 0 makes the monitor judge ages itself (simulated time); 0 leaves it to
+  // on_deadline_missed().
+  InputMonitor(std::string topic, std::uint64_t start_ns, double startup_timeout,
+               double deadline = 0.0);
 
+  // Simulated time: the run's first step, from which the start-up timeout counts.
+  void restart(std::uint64_t start_ns) { start_ns_ = start_ns; }
   void on_sample(std::uint64_t now_ns);
   // A deadline period passed without a sample (DDS on_requested_deadline_missed).
   void on_deadline_missed(std::uint32_t missed_periods);
   // Live matched writers changed (liveliness or matching); 0 after a writer existed = lost.
   void on_writers(std::uint32_t alive_writers);
+  // Two live writers of one instance, named in `reason`; empty when that has ended.
+  void on_conflict(const std::string& reason) { conflict_ = reason; }
 
   InputStatus status(std::uint64_t now_ns) const;
   bool fresh(std::uint64_t now_ns) const { return !status(now_ns).stale; }
@@ -44,8 +57,46 @@ class InputMonitor {
   std::uint64_t start_ns_;
   std::uint64_t last_sample_ns_ = 0;
   double startup_timeout_;  // [s]
+  double deadline_;         // judged here when > 0 [s]
   bool missed_since_sample_ = false;
   bool had_writer_ = false;
+  std::string conflict_;
+};
+
+// Who publishes which instance of a topic: a reader's view, to tell each instance's freshness and
+// to notice two live writers of one instance (their samples interleave, sequence numbers repeat).
+class InstanceTracker {
+ public:
+  // `window` [s]: a writer that published an instance within it is live for that instance.
+  explicit InstanceTracker(double window) : window_ns_(static_cast<std::uint64_t>(window * 1e9)) {}
+
+  // A sample of `instance` ("" for an unkeyed topic) from writer `writer_id` (any id unique per
+  // writer), whose component is `source`.
+  void on_sample(const std::string& instance, const std::string& writer_id,
+                 const std::string& source, std::uint64_t now_ns);
+
+  struct Instance {
+    std::string instance;       // the key's value, "" for an unkeyed topic [-]
+    std::string writer;         // component of its last sample's writer [-]
+    double age = 0.0;           // since its last sample [s]
+    std::uint32_t writers = 0;  // writers that published it within the window [-]
+  };
+  std::vector<Instance> instances(std::uint64_t now_ns) const;
+  // "two live writers of instance X: a and b"; empty when every instance has at most one.
+  std::string conflict(std::uint64_t now_ns) const;
+
+ private:
+  struct Writer {
+    std::string source;
+    std::uint64_t last_ns = 0;
+  };
+  struct State {
+    std::string last_source;
+    std::uint64_t last_ns = 0;
+    std::map<std::string, Writer> writers;  // by writer id
+  };
+  std::uint64_t window_ns_;
+  std::map<std::string, State> states_;  // by instance
 };
 
 struct HealthReport {

@@ -12,8 +12,4 @@ std::string config_dir();
 // the installation's when present, else the build tree this binary was built in.
 std::string generated_config_dir();
 
-// A node's command line, `PROGRAM [--config FILE]`: FILE, or config_dir()/default_file.
-// Anything else throws ConfigError with a one-line usage message.
-std::string node_config_file(int argc, char** argv, const std::string& default_file);
-
 }  // namespace aras::runtime

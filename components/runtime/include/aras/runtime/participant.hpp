@@ -1,0 +1,65 @@
+// A node's DDS participant and the options that choose it: XML profiles, domain, clock mode.
+// Nodes get theirs through Node; tools that are not nodes (aras-topic) call create_participant().
+#pragma once
+
+#include <cstdint>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "aras/runtime/clock.hpp"
+#include "aras/runtime/config.hpp"
+
+namespace aras::runtime {
+
+// A node that cannot start (profiles, entities): one line for the user, exit non-zero.
+class NodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeOptions {
+  std::string component;          // health key and Header::source, e.g. "cw" [-]
+  std::string dds_profiles_file;  // Fast DDS XML: the default participant and transports [path]
+  // Fast DDS XML: one writer and one reader profile per topic, generated from idl/bus.yaml [path]
+  std::string dds_topic_profiles_file;
+  // Optional second XML file loaded after the first, holding the participant profile of a real
+  // ECU network (config/dds/vehicle_participant.xml); empty = none [path].
+  std::string participant_profiles_file;
+  std::string participant_profile = "aras_participant";  // participant profile to use [-]
+  std::uint32_t domain_id = 0;                           // DDS domain [-], 0..232
+  double health_period = 1.0;    // aras/health publication period when nothing changes [s]
+  double startup_timeout = 2.0;  // an input with no sample this long after start is stale [s]
+  // Where time comes from: wall, or aras/clock (sim), or aras/clock in lockstep [-].
+  ClockMode clock = ClockMode::kWall;
+  // Lockstep: wall time to wait for a step's inputs, or for the owner's next step, before the
+  // node names what it waits for on stderr [s].
+  double lockstep_timeout = 10.0;
+};
+
+// Reads the optional `node:` section of a component's YAML (keys dds_profiles,
+// dds_topic_profiles, dds_participant_profiles, dds_participant_profile, domain_id,
+// health_period, startup_timeout, clock, lockstep_timeout). The environment overrides the DDS
+// choices (ARAS_DDS_PROFILES, ARAS_DDS_TOPIC_PROFILES, ARAS_DDS_PARTICIPANT_PROFILES,
+// ARAS_DDS_PARTICIPANT_PROFILE, ARAS_DOMAIN_ID, ARAS_CLOCK) so that tests and each ECU's systemd
+// units can pick them per process.
+NodeOptions load_node_options(const ConfigNode& config, const std::string& component);
+
+// The profile files used when neither config nor environment names them: config/dds/ of the
+// installation, else of the source tree (participant) and build tree (topics) of this binary.
+std::string default_dds_profiles_file();
+std::string default_dds_topic_profiles_file();
+
+// Loads the XML profiles and creates a participant named "aras/<component>" from the participant
+// profile. Nodes call it through Node; tools that are not nodes (aras-topic) call it directly.
+eprosima::fastdds::dds::DomainParticipant* create_participant(
+    const NodeOptions& options,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+
+// Every type the runtime registers goes without its TypeObject and TypeInformation in discovery:
+// they crash other Fast DDS 2.9 participants that have not registered our types (see node.cpp).
+void without_type_objects(eprosima::fastdds::dds::TypeSupport& support);
+
+}  // namespace aras::runtime

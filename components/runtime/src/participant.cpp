@@ -1,0 +1,148 @@
+#include "aras/runtime/participant.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <mutex>
+
+#include "aras/msg/register_all_types.hpp"
+#include "aras/runtime/log.hpp"
+#include "aras/runtime/paths.hpp"
+
+namespace aras::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+
+void without_type_objects(dds::TypeSupport& support) {
+  // Fast DDS 2.9.1 builds the complete type of every remote endpoint whose discovery data
+  // carries a TypeObject, and crashes (issue #3296) on a sequence of a struct it has not
+  // registered (Health's sequence<InputStatus>): any other supplier's process on the domain that
+  // has not registered our types would die on discovering us. Endpoints then match by type name
+  // alone; our own tools take the types from the IDL (register_all_types).
+  support->auto_fill_type_object(false);
+  support->auto_fill_type_information(false);
+}
+
+namespace {
+
+// Fast DDS's log in the project's format, instead of its own coloured lines on stdout.
+class FastDdsLog final : public eprosima::fastdds::dds::LogConsumer {
+ public:
+  void Consume(const eprosima::fastdds::dds::Log::Entry& entry) override {
+    using Kind = eprosima::fastdds::dds::Log::Kind;
+    const LogLevel level = entry.kind == Kind::Error     ? LogLevel::kError
+                           : entry.kind == Kind::Warning ? LogLevel::kWarning
+                                                         : LogLevel::kDebug;
+    const std::string category = entry.context.category ? entry.context.category : "";
+    log(level, "Fast DDS " + category + ": " + entry.message);
+  }
+};
+
+void route_fast_dds_log() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    using eprosima::fastdds::dds::Log;
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::make_unique<FastDdsLog>());
+    Log::SetVerbosity(log_enabled(LogLevel::kDebug) ? Log::Kind::Info : Log::Kind::Warning);
+  });
+}
+
+bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) == 0; }
+
+}  // namespace
+
+std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
+
+std::string default_dds_topic_profiles_file() {
+  return generated_config_dir() + "/dds/aras_topics.xml";
+}
+
+NodeOptions load_node_options(const ConfigNode& config, const std::string& component) {
+  NodeOptions options;
+  options.component = component;
+  options.dds_profiles_file = default_dds_profiles_file();
+  options.dds_topic_profiles_file = default_dds_topic_profiles_file();
+  if (config.has("node")) {
+    const ConfigNode node = config.child("node");
+    options.dds_profiles_file = node.text_or("dds_profiles", options.dds_profiles_file);
+    options.dds_topic_profiles_file =
+        node.text_or("dds_topic_profiles", options.dds_topic_profiles_file);
+    options.participant_profiles_file =
+        node.text_or("dds_participant_profiles", options.participant_profiles_file);
+    options.participant_profile =
+        node.text_or("dds_participant_profile", options.participant_profile);
+    options.domain_id = static_cast<std::uint32_t>(node.integer_or("domain_id", 0, 0, 232));
+    options.health_period = node.number_or("health_period", options.health_period, 0.05, 60.0);
+    options.startup_timeout =
+        node.number_or("startup_timeout", options.startup_timeout, 0.01, 600.0);
+    if (node.has("clock")) {
+      parse_clock_mode(node.choice("clock", {"wall", "sim", "lockstep"}), options.clock);
+    }
+    options.lockstep_timeout =
+        node.number_or("lockstep_timeout", options.lockstep_timeout, 0.1, 3600.0);
+  }
+  if (const char* file = std::getenv("ARAS_DDS_PROFILES"); file && *file) {
+    options.dds_profiles_file = file;
+  }
+  if (const char* file = std::getenv("ARAS_DDS_TOPIC_PROFILES"); file && *file) {
+    options.dds_topic_profiles_file = file;
+  }
+  if (const char* file = std::getenv("ARAS_DDS_PARTICIPANT_PROFILES"); file && *file) {
+    options.participant_profiles_file = file;
+  }
+  if (const char* name = std::getenv("ARAS_DDS_PARTICIPANT_PROFILE"); name && *name) {
+    options.participant_profile = name;
+  }
+  if (const char* domain = std::getenv("ARAS_DOMAIN_ID"); domain && *domain) {
+    char* end = nullptr;
+    const long value = std::strtol(domain, &end, 10);
+    if (*end != '\0' || value < 0 || value > 232) {
+      throw ConfigError(std::string("ARAS_DOMAIN_ID: '") + domain + "' is not a domain id 0..232");
+    }
+    options.domain_id = static_cast<std::uint32_t>(value);
+  }
+  if (const char* clock = std::getenv("ARAS_CLOCK"); clock && *clock) {
+    if (!parse_clock_mode(clock, options.clock)) {
+      throw ConfigError(std::string("ARAS_CLOCK: '") + clock + "' is not wall, sim or lockstep");
+    }
+  }
+  return options;
+}
+
+dds::DomainParticipant* create_participant(const NodeOptions& options,
+                                           dds::DomainParticipantListener* listener) {
+  // Writers announce their types' TypeObjects, and Fast DDS 2.9's discovery threads resolve them
+  // in the process-wide TypeObjectFactory, where the generated types otherwise register lazily,
+  // concurrently, and sometimes not at all: a remote sequence type it has not seen crashes it.
+  // Registering every bus type before the participant exists closes both holes.
+  aras::msg::register_all_types();
+  route_fast_dds_log();
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  const auto load = [factory](const std::string& file) {
+    if (!file_exists(file) || factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+      throw NodeError(file + ": cannot load Fast DDS XML profiles");
+    }
+  };
+  load(options.dds_topic_profiles_file);
+  load(options.dds_profiles_file);
+  if (!options.participant_profiles_file.empty()) load(options.participant_profiles_file);
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw NodeError(options.dds_profiles_file + ": no participant profile '" +
+                    options.participant_profile + "'");
+  }
+  qos.name("aras/" + options.component);
+  auto* participant = factory->create_participant(options.domain_id, qos, listener);
+  if (participant == nullptr) {
+    throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
+                    " with profile '" + options.participant_profile + "' of " +
+                    options.dds_profiles_file);
+  }
+  return participant;
+}
+
+}  // namespace aras::runtime
