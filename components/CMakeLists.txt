@@ -1,4 +1,7 @@
 add_subdirectory(runtime)
 add_subdirectory(topic)
+add_subdirectory(warning)
+add_subdirectory(vehicle)
 add_subdirectory(road)
 add_subdirectory(cw)
+add_subdirectory(speed_alert)

@@ -3,9 +3,12 @@ find_program(SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(topic)
+add_subdirectory(warning)
+add_subdirectory(vehicle)
 add_subdirectory(road)
 add_subdirectory(cw)
 add_subdirectory(gateway)
+add_subdirectory(speed_alert)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
 add_test(NAME style.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh)

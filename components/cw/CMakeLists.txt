@@ -1,9 +1,10 @@
-# Core: vehicle model, OCP, Ipopt solver, warning logic, options. No DDS.
+# Core: OCP, Ipopt solver, warning logic, the planning step, options. No DDS.
 add_library(aras_cw_core STATIC src/preview_nlp.cpp src/preview_planner.cpp src/curve_warning.cpp
-                               src/options.cpp)
+                               src/curve_warning_function.cpp src/options.cpp)
 target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(aras_cw_core PUBLIC aras_config PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
+target_link_libraries(aras_cw_core PUBLIC aras_config aras_vehicle aras_warning_filter
+                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
 target_link_libraries(aras_cw_core PRIVATE aras_warnings)
 
 # The node: IDL <-> core conversion and wiring only.

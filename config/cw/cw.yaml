@@ -45,7 +45,8 @@ friction:
   ay_max: 8.0               # [m/s^2]
 
 # Warning levels from the preview's initial longitudinal jerk (paper 2.2); calibration in
-# README.md, "Curve Warning".
+# README.md, "Curve Warning". The distance to the next curve is the road ahead's (what counts as a
+# curve: road/road.yaml, ahead.curve_curvature).
 warning:
   jerk_window: 0.3          # initial jerk = mean over the plan's first [s]
   cautionary_jerk: -3.0     # [m/s^3]
@@ -56,5 +57,4 @@ warning:
   excess_horizon: 3.0       # looked for within this much of the plan [s]
   recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
-  curve_curvature: 0.002    # a curve starts where |kappa| reaches this (radius 500 m) [1/m]
   unavailable_after: 1.0    # failed plans for this long make the warning UNAVAILABLE [s]

@@ -9,7 +9,10 @@ rate: 10.0                 # aras/road/ahead publications per second [Hz]
 ahead:
   length: 400.0            # road ahead published [m], >= the planner's horizon
   step: 1.0                # sample spacing along the lane centre [m]
-  curve_curvature: 0.002   # a curve starts where |kappa| reaches this (radius 500 m) [1/m]
+  # A curve starts where |kappa| reaches this (radius 500 m): the one definition of a curve. The
+  # ARAS functions take the distance to the next curve from the road ahead, and aras-plan reads it
+  # here too [1/m].
+  curve_curvature: 0.002
 
 matching:
   max_off_lane: 1.0        # valid up to this far outside the matched lane [m]

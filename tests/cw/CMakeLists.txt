@@ -1,9 +1,10 @@
 find_package(benchmark REQUIRED)
 
-add_executable(cw_unit_tests model_test.cpp planner_test.cpp warning_test.cpp options_test.cpp)
+add_executable(cw_unit_tests nlp_derivatives_test.cpp planner_test.cpp warning_test.cpp
+                             options_test.cpp step_test.cpp)
 target_link_libraries(cw_unit_tests PRIVATE aras_cw_core Eigen3::Eigen PkgConfig::IPOPT
                                             GTest::gtest_main)
-# The model test reaches the NLP itself, a private part of the core.
+# The derivatives test reaches the NLP itself, a private part of the core.
 target_include_directories(cw_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/components/cw/src)
 target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
@@ -16,9 +17,10 @@ target_link_libraries(cw_feeder PRIVATE aras_warnings)
 
 add_test(NAME cw.node_warns_on_the_bus
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cw_node_test.py
-                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:cw_feeder> $<TARGET_FILE:aras-topic>)
-# Plans in real time against a rider moving in real time: run alone.
-set_tests_properties(cw.node_warns_on_the_bus PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:cw_feeder> $<TARGET_FILE:aras-topic>
+                 $<TARGET_FILE:aras-clock>)
+# The warnings are judged in lockstep time; the input-loss latency on the wall clock: run alone.
+set_tests_properties(cw.node_warns_on_the_bus PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
                      ENVIRONMENT "ARAS_DOMAIN_ID=20")
 
 # Speed, not behaviour: built with the tests, run by hand (figures in the README).

@@ -32,7 +32,7 @@ inline std::vector<ApproachStep> ride(
     double s_end, double speed, double accel, Rider rider, double period = 0.1,
     const std::function<bool(const ApproachStep&)>& switch_to_preview = nullptr) {
   std::vector<ApproachStep> steps;
-  const VehicleParameters vehicle;
+  const vehicle::VehicleParameters vehicle;
   double s = s_start;
   double time = 0.0;
   VehicleState state;

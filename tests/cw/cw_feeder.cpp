@@ -1,15 +1,19 @@
 // Test helper process: a rider holding a constant speed along a synthetic road with one curve,
 // published as fusion and the digital road would: aras/state/vehicle at 100 Hz and
-// aras/road/ahead at 10 Hz. Stand-in inputs for the cw node's multi-process test only.
+// aras/road/ahead at 10 Hz. Stand-in inputs for the cw node's multi-process test only. It also
+// records what the node answers, one JSON line per aras/warning and aras/cw/preview sample, so
+// that a lockstep run is judged on every sample.
 //   cw_feeder [--speed MPS] [--distance M] [--radius M]   (distance: start before the curve)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
-#include "aras/cw/vehicle_model.hpp"
+#include "aras/msg/cwPubSubTypes.h"
 #include "aras/msg/roadPubSubTypes.h"
 #include "aras/msg/statePubSubTypes.h"
+#include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/node.hpp"
+#include "aras/vehicle/vehicle_model.hpp"
 #include "synthetic_road.hpp"
 
 int main(int argc, char** argv) {
@@ -38,26 +42,40 @@ int main(int argc, char** argv) {
     aras::runtime::Node node(options);
     auto& state_writer = node.advertise(aras::bus::kVehicleState);
     auto& road_writer = node.advertise(aras::bus::kRoadAhead);
-    const aras::cw::VehicleParameters vehicle;
-    const std::uint64_t start = aras::runtime::monotonic_ns();
-    auto position = [&] {
-      return speed * aras::runtime::ns_to_s(
-                         static_cast<std::int64_t>(aras::runtime::monotonic_ns() - start));
-    };
+    const aras::vehicle::VehicleParameters vehicle;
+    node.subscribe(
+        aras::bus::kWarning,
+        [&](const aras::msg::Warning& w) {
+          std::printf(
+              "{\"topic\":\"aras/warning\",\"t\":%.3f,\"level\":%d,\"function\":%d,"
+              "\"distance_to_event\":%.3f,\"time_to_event\":%.3f,\"recommended_accel\":%.3f}\n",
+              node.now(), static_cast<int>(w.level()), static_cast<int>(w.function()),
+              w.distance_to_event(), w.time_to_event(), w.recommended_accel());
+          std::fflush(stdout);
+        },
+        aras::runtime::Node::InputRole::kOptional);
+    node.subscribe(
+        aras::bus::kPreview,
+        [&](const aras::msg::PreviewManoeuvre& p) {
+          std::printf("{\"topic\":\"aras/cw/preview\",\"t\":%.3f,\"status\":%d,\"nodes\":%zu}\n",
+                      node.now(), static_cast<int>(p.status()), p.s().size());
+          std::fflush(stdout);
+        },
+        aras::runtime::Node::InputRole::kOptional);
+    const double start = node.now();  // simulated time: 0, the first step's
+    auto position = [&] { return speed * (node.now() - start); };
     aras::msg::VehicleState state;
     state.valid(true);
     node.every(0.01, [&] {
       const double s = position();
-      state.header().stamp_ns(0);
       state.speed(speed);
       state.yaw_rate(speed * road.curvature(s));
-      state.roll(aras::cw::steady_turn_roll(vehicle, speed, state.yaw_rate()));
+      state.roll(aras::vehicle::steady_turn_roll(vehicle, speed, state.yaw_rate()));
       state_writer.publish(state);
     });
     aras::msg::RoadAhead ahead;
     node.every(0.1, [&] {
       const aras::cw::RoadAhead sampled = road.ahead(position(), 400.0, 1.0);
-      ahead.header().stamp_ns(0);
       ahead.valid(true);
       ahead.road_id("synthetic");
       ahead.lane_id(-1);

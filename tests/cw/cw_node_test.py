@@ -1,63 +1,73 @@
-"""The cw node on the bus: fed a rider at constant speed towards a curve too fast for it, it
-warns CAUTIONARY then IMMINENT before the curve, publishes its previews, and turns UNAVAILABLE
-when its inputs die.
+"""The cw node on the bus. In lockstep time under aras-clock (so that the machine's load cannot
+change a decision), fed a rider at constant speed towards a curve too fast for it, it warns
+CAUTIONARY then IMMINENT before the curve and publishes its previews; the feeder records every
+sample. In wall time (a latency is judged there) it turns UNAVAILABLE within a second when its
+inputs die, and says so before they ever came.
 
-usage: cw_node_test.py ARAS_CW CW_FEEDER ARAS_TOPIC
+usage: cw_node_test.py ARAS_CW CW_FEEDER ARAS_TOPIC ARAS_CLOCK
 """
 
 import json
 import os
 import signal
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check, monotonic_ns  # noqa: E402
 
+NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
+FEEDER = ["--speed", "25", "--distance", "260", "--radius", "50"]
 
-def main(cw, feeder, topic):
+
+def lockstep_approach(cw, feeder, clock):
+    lockstep = {"ARAS_CLOCK": "lockstep"}
+    node = Process([cw], env=lockstep, name="aras-cw")
+    rider = Process([feeder] + FEEDER, env=lockstep, name="feeder")
+    try:
+        # 260 m at 25 m/s: the curve starts at 10.4 s.
+        owner = Process([clock, "--step", "0.01", "--duration", "11", "--participants",
+                         "cw,cw_feeder"], name="aras-clock")
+        code = owner.wait(600)
+        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
+        samples = []
+        while True:
+            line = rider.next_line(0.5)
+            if line is None:
+                break
+            samples.append(json.loads(line))
+    finally:
+        rider.stop()
+        node.stop()
+    warnings = [s for s in samples if s["topic"] == "aras/warning"]
+    previews = [s for s in samples if s["topic"] == "aras/cw/preview"]
+    check(len(previews) >= 100, "%d previews in 11 s at 10 Hz" % len(previews))
+    check(all(p["nodes"] >= 101 for p in previews), "preview arrays of at least 101 nodes")
+    check(all(w["function"] == 0 for w in warnings), "the CURVE_WARNING instance only")
+    levels = [w["level"] for w in warnings]
+    check(IMMINENT in levels, "no IMMINENT warning: %r" % levels[-20:])
+    first = next(w for w in warnings if w["level"] in (CAUTIONARY, IMMINENT))
+    check(first["level"] == CAUTIONARY, "CAUTIONARY first: %r" % first)
+    check(1.5 <= first["time_to_event"] <= 3.5,
+          "first warning %.2f s before the curve" % first["time_to_event"])
+    check(first["recommended_accel"] < 0, "advice is to slow down: %r" % first)
+    for w in warnings:
+        if w["distance_to_event"] >= 180:
+            check(w["level"] in (NONE, UNAVAILABLE), "warned %.0f m before the curve"
+                  % w["distance_to_event"])
+    return first
+
+
+def wall_input_loss(cw, feeder, topic):
     node = Process([cw], name="aras-cw")
     warnings = Process([topic, "echo", "aras/warning", "--json"], name="warning echo")
-    previews = Process([topic, "echo", "aras/cw/preview", "--json", "--count", "3"],
-                       name="preview echo")
     rider = None
     try:
-        # Before any input: the node says it cannot judge.
         unavailable = warnings.wait_json(lambda w: w["level"] == "WARNING_LEVEL_UNAVAILABLE",
                                          15.0, "UNAVAILABLE before inputs")
         check("aras/" in unavailable["reason"], "reason names the input: %r" % unavailable)
-        rider = Process([feeder, "--speed", "25", "--distance", "260", "--radius", "50"],
-                        name="feeder")
-        seen = []
-        deadline = time.monotonic() + 30.0
-        while time.monotonic() < deadline:
-            line = warnings.next_line(deadline - time.monotonic())
-            if line is None:
-                continue
-            w = json.loads(line)
-            check(w["function"] == "ARAS_FUNCTION_CURVE_WARNING", "function: %r" % w)
-            seen.append(w)
-            if w["level"] == "WARNING_LEVEL_IMMINENT":
-                break
-        levels = [w["level"] for w in seen]
-        check("WARNING_LEVEL_IMMINENT" in levels, "no IMMINENT warning: %r" % levels[-20:])
-        first = next(w for w in seen if w["level"] in ("WARNING_LEVEL_CAUTIONARY",
-                                                      "WARNING_LEVEL_IMMINENT"))
-        check(first["level"] == "WARNING_LEVEL_CAUTIONARY", "CAUTIONARY first: %r" % first)
-        check(1.5 <= first["time_to_event"] <= 3.5,
-              "first warning %.2f s before the curve" % first["time_to_event"])
-        check(first["recommended_accel"] < 0, "advice is to slow down: %r" % first)
-        for w in seen:
-            if w["level"] == "WARNING_LEVEL_NONE" and w["distance_to_event"] >= 0:
-                pass
-            if w["distance_to_event"] >= 180:
-                check(w["level"] in ("WARNING_LEVEL_NONE", "WARNING_LEVEL_UNAVAILABLE"),
-                      "warned %.0f m before the curve" % w["distance_to_event"])
-
-        plan = previews.wait_json(lambda p: p["status"] == "PLAN_STATUS_OK", 5.0, "an OK preview")
-        check(len(plan["s"]) >= 101 and len(plan["u"]) == len(plan["s"]),
-              "preview arrays: %d nodes" % len(plan["s"]))
-
+        rider = Process([feeder] + FEEDER, name="feeder")
+        warnings.wait_json(lambda w: w["level"] != "WARNING_LEVEL_UNAVAILABLE", 15.0,
+                           "a judgement once the inputs came")
         killed = monotonic_ns()
         rider.signal(signal.SIGKILL)
         rider.wait(5)
@@ -65,14 +75,20 @@ def main(cw, feeder, topic):
                                   "UNAVAILABLE after the inputs died")
         delay = (lost["header"]["stamp_ns"] - killed) * 1e-9
         check(delay < 1.0, "UNAVAILABLE %.2f s after the inputs died" % delay)
-        print("first warning %.2f s (%.0f m) before the curve; UNAVAILABLE %.0f ms after input loss"
-              % (first["time_to_event"], first["distance_to_event"], delay * 1e3))
+        return delay
     finally:
-        for process in (rider, previews, warnings, node):
+        for process in (rider, warnings, node):
             if process is not None:
                 process.stop()
 
 
+def main(cw, feeder, topic, clock):
+    first = lockstep_approach(cw, feeder, clock)
+    delay = wall_input_loss(cw, feeder, topic)
+    print("first warning %.2f s (%.0f m) before the curve; UNAVAILABLE %.0f ms after input loss"
+          % (first["time_to_event"], first["distance_to_event"], delay * 1e3))
+
+
 if __name__ == "__main__":
-    main(*sys.argv[1:4])
+    main(*sys.argv[1:5])
     print("cw node: passed")

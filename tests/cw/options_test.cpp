@@ -70,6 +70,10 @@ TEST(CwOptions, ErrorsNameFileAndKey) {
             "cw.yaml: warning.imminent_jerk: must be below warning.cautionary_jerk");
   EXPECT_EQ(error_loading(replace("jerk_window: 0.3", "jerk_window: 0.3\n  jerk_windw: 1")),
             "cw.yaml: warning.jerk_windw: unknown key");
+  EXPECT_EQ(error_loading(replace("unavailable_after: 1.0",
+                                  "unavailable_after: 1.0\n  curve_curvature: 0.002")),
+            "cw.yaml: warning.curve_curvature: moved to road/road.yaml, ahead.curve_curvature (the "
+            "road decides what counts as a curve)");
   EXPECT_EQ(error_loading(replace("ax_max: 8.0", "ax_max: 3.0")),
             "cw.yaml: rider_profile: the rider envelope of 'normal' exceeds the friction limits");
 }

@@ -14,6 +14,20 @@ namespace {
 
 using testing::Curve;
 using testing::SyntheticRoad;
+// The re-integration below runs the vehicle model itself, not the NLP's transcription of it.
+using vehicle::kAccel;
+using vehicle::kHeading;
+using vehicle::kJerk;
+using vehicle::kModelVariables;
+using vehicle::kNodeStates;
+using vehicle::kOffset;
+using vehicle::kRoll;
+using vehicle::kRollRate;
+using vehicle::kSpeed;
+using vehicle::kYawAccel;
+using vehicle::kYawJerk;
+using vehicle::kYawRate;
+using vehicle::VehicleParameters;
 
 class Planner : public ::testing::Test {
  protected:
@@ -33,7 +47,7 @@ class Planner : public ::testing::Test {
 std::array<double, kNodeStates> integrate_interval(const VehicleParameters& vehicle,
                                                    const PreviewManoeuvre& p, std::size_t k) {
   auto node = [&](std::size_t i) {
-    std::array<double, kNodeVariables> z{};
+    std::array<double, kModelVariables> z{};
     z[kRollRate] = p.omega_phi[i], z[kRoll] = p.phi[i], z[kYawRate] = p.omega_psi[i];
     z[kYawAccel] = p.a_psi[i], z[kSpeed] = p.u[i], z[kAccel] = p.a_x[i];
     z[kOffset] = p.n[i], z[kHeading] = p.alpha[i], z[kJerk] = p.j_x[i], z[kYawJerk] = p.j_psi[i];
@@ -47,7 +61,7 @@ std::array<double, kNodeStates> integrate_interval(const VehicleParameters& vehi
   std::array<double, kNodeStates> x{};
   std::copy_n(z0.begin(), kNodeStates, x.begin());
   auto derivative = [&](const std::array<double, kNodeStates>& state, double f) {
-    std::array<double, kNodeVariables> z{};
+    std::array<double, kModelVariables> z{};
     std::copy_n(state.begin(), kNodeStates, z.begin());
     z[kJerk] = z0[kJerk] + f * (z1[kJerk] - z0[kJerk]);
     z[kYawJerk] = z0[kYawJerk] + f * (z1[kYawJerk] - z0[kYawJerk]);

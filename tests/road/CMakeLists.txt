@@ -1,7 +1,8 @@
-add_executable(road_unit_tests geometry_test.cpp map_test.cpp matching_test.cpp)
+add_executable(road_unit_tests geometry_test.cpp map_test.cpp matching_test.cpp options_test.cpp)
 target_link_libraries(road_unit_tests PRIVATE aras_road_core GTest::gtest_main)
 target_compile_definitions(road_unit_tests PRIVATE
-  ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
+  ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads"
+  ARAS_ROAD_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/road")
 target_link_libraries(road_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(road_unit_tests PROPERTIES TIMEOUT 120)
 
@@ -24,7 +25,8 @@ set_tests_properties(road.node_and_chain_to_warning PROPERTIES TIMEOUT 120 RUN_S
 # Fuzzing the parser and the evaluation behind it for a bounded time, the shared roads as seeds.
 if(CLANGXX_14)
   aras_add_fuzzer(fuzz_opendrive HARNESS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_opendrive.cpp
-                  CORES aras_road_core LIBS ${PUGIXML_LINK_LIBRARIES} ${PROJ_LINK_LIBRARIES})
+                  CORES aras_road_core aras_config
+                  LIBS ${PUGIXML_LINK_LIBRARIES} ${PROJ_LINK_LIBRARIES} -lyaml-cpp)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME road.fuzz_opendrive_parser
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1

@@ -78,6 +78,42 @@ TEST(Parser, SpeedUnitsAndRule) {
   EXPECT_TRUE(lht.roads[0].left_hand_traffic);
 }
 
+// "no limit" says that none applies (a German motorway); "undefined", a type without a speed or
+// no record at all say only that the map does not know. A speed alert may judge the first, never
+// the second, so the parser and the road ahead keep them apart.
+TEST(Parser, NoLimitIsNotTheSameAsNotKnown) {
+  const Map map = parse_opendrive(
+      road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\" junction=\"-1\"",
+               "<type s=\"20\" type=\"motorway\"><speed max=\"no limit\"/></type>"
+               "<type s=\"40\" type=\"motorway\"><speed max=\"undefined\"/></type>"
+               "<type s=\"60\" type=\"rural\"><speed max=\"100\" unit=\"km/h\"/></type>"
+               "<type s=\"80\" type=\"town\"/>"),
+      "t");
+  const Road& road = map.roads[0];
+  EXPECT_TRUE(std::isnan(speed_limit(road, 10.0, -1))) << "before the first record";
+  EXPECT_EQ(speed_limit(road, 30.0, -1), kNoSpeedLimit);
+  EXPECT_TRUE(std::isnan(speed_limit(road, 50.0, -1))) << "undefined";
+  EXPECT_DOUBLE_EQ(speed_limit(road, 70.0, -1), 100 / 3.6);
+  EXPECT_TRUE(std::isnan(speed_limit(road, 90.0, -1))) << "a type without a speed";
+
+  RoadAheadOptions options;
+  options.length = 100.0;
+  options.step = 1.0;
+  const RoadAhead ahead = road_ahead(map, {&road, -1, 0.0}, options);
+  auto limit_at = [&](double distance) {
+    for (const AheadSample& sample : ahead.samples) {
+      if (std::abs(sample.distance - distance) < 1e-6) return sample.speed_limit;
+    }
+    ADD_FAILURE() << "no sample at " << distance << " m";
+    return 0.0;
+  };
+  EXPECT_TRUE(std::isnan(limit_at(10.0)));
+  EXPECT_EQ(limit_at(30.0), kNoSpeedLimit);
+  EXPECT_TRUE(std::isnan(limit_at(50.0)));
+  EXPECT_DOUBLE_EQ(limit_at(70.0), 100 / 3.6);
+  EXPECT_TRUE(std::isnan(limit_at(90.0)));
+}
+
 // laneOffset t = 0.5 + 0.01 s; section 2 starts at s = 40 with widths relative to it (sOffset).
 TEST(Lanes, BordersFollowLaneOffsetAndSectionRelativeWidths) {
   const std::string lanes =

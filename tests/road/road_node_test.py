@@ -2,16 +2,14 @@
 
 A vehicle runs down the 400 m straight of config/maps/approach_curve.xodr at 25 m/s towards its
 60 m radius curve: the road node publishes the road ahead (valid, lane -1, distance to the curve
-shrinking), the cw node warns before the curve; off the map the road ahead is invalid and the
-warning UNAVAILABLE.
+shrinking); off the map the road ahead is invalid and the cw node's warning UNAVAILABLE. (The
+chain's warnings before the curve: tests/runtime/lockstep_test.py, in lockstep time.)
 
 usage: road_node_test.py ARAS_ROAD_NODE ARAS_CW STATE_FEEDER ARAS_TOPIC
 """
 
-import json
 import os
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
@@ -39,19 +37,8 @@ def main(road_node, cw, feeder, topic):
                                 "the vehicle moving on")
         check(later["distance_to_next_curve"] < first["distance_to_next_curve"], "curve nearer")
 
-        deadline = time.monotonic() + 20.0
-        levels = []
-        while time.monotonic() < deadline:
-            line = warnings.next_line(deadline - time.monotonic())
-            if line is None:
-                continue
-            w = json.loads(line)
-            levels.append(w["level"])
-            if w["level"] == "WARNING_LEVEL_CAUTIONARY":
-                check(1.5 <= w["time_to_event"] <= 3.5, "warned %.2f s before the curve"
-                      % w["time_to_event"])
-                break
-        check("WARNING_LEVEL_CAUTIONARY" in levels, "no warning along the chain: %r" % levels[-10:])
+        # When the chain warns (the rider's timing before the curve) is judged in lockstep time,
+        # where load cannot move it: tests/runtime/lockstep_test.py.
         vehicle.stop()
 
         vehicle = Process([feeder, "--x", "100", "--y", "300", "--yaw", "0", "--speed", "25"],

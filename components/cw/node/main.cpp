@@ -3,25 +3,20 @@
 // instance of aras/warning; UNAVAILABLE while an input is stale or invalid.
 //   aras-cw [--config FILE]   (default: config/cw/cw.yaml of the installation or source tree)
 // A bad configuration is a one-line error and exit code 2, before the node joins the bus.
-#include <algorithm>
-#include <cstdio>
 #include <string>
 
-#include "aras/cw/curve_warning.hpp"
+#include "aras/cw/curve_warning_function.hpp"
 #include "aras/cw/options.hpp"
-#include "aras/cw/preview_planner.hpp"
 #include "aras/msg/cwPubSubTypes.h"
 #include "aras/msg/roadPubSubTypes.h"
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/node.hpp"
-#include "aras/runtime/paths.hpp"
+#include "aras/runtime/run_node.hpp"
 
 namespace {
 
-using aras::runtime::ConfigError;
 using aras::runtime::ConfigNode;
-using aras::runtime::HealthState;
 
 aras::msg::WarningLevel to_idl(aras::cw::WarningLevel level) {
   switch (level) {
@@ -50,36 +45,35 @@ aras::msg::PlanStatus to_idl(aras::cw::PlanStatus status) {
 }
 
 // The planner's initial state: dynamics from fusion, lane coordinates from the digital road.
-aras::cw::VehicleState to_core(const aras::msg::VehicleState& state,
-                               const aras::msg::RoadAhead& road) {
-  aras::cw::VehicleState out;
-  out.speed = state.speed();
-  out.accel_x = state.accel_x();
-  out.yaw_rate = state.yaw_rate();
-  out.yaw_accel = state.yaw_accel();
-  out.roll = state.roll();
-  out.roll_rate = state.roll_rate();
-  out.offset = road.n();
-  out.heading = road.alpha();
-  return out;
+void to_core(const aras::msg::VehicleState& state, const aras::msg::RoadAhead& road,
+             aras::cw::StateInput& out) {
+  out.valid = state.valid();
+  out.stamp_ns = state.header().stamp_ns();
+  out.state.speed = state.speed();
+  out.state.accel_x = state.accel_x();
+  out.state.yaw_rate = state.yaw_rate();
+  out.state.yaw_accel = state.yaw_accel();
+  out.state.roll = state.roll();
+  out.state.roll_rate = state.roll_rate();
+  out.state.offset = road.n();
+  out.state.heading = road.alpha();
 }
 
-// False (and `why` set) when the sample cannot be planned on.
-bool to_core(const aras::msg::RoadAhead& road, aras::cw::RoadAhead& out, std::string& why) {
-  const std::size_t samples = road.kappa().size();
-  if (samples < 2 || road.b_left().size() != samples || road.b_right().size() != samples ||
-      !(road.sample_spacing() > 0.0)) {
-    why = "aras/road/ahead: inconsistent sample arrays or spacing";
-    return false;
-  }
-  out.s = road.s();
-  out.spacing = road.sample_spacing();
-  out.kappa = road.kappa();
-  out.b_left = road.b_left();
-  out.b_right = road.b_right();
-  out.distance_to_next_curve = road.distance_to_next_curve();
-  out.offset = 0.0;
-  return true;
+void to_core(const aras::msg::RoadAhead& road, aras::cw::RoadInput& out) {
+  out.valid = road.valid();
+  out.stamp_ns = road.header().stamp_ns();
+  out.ahead.spacing = road.sample_spacing();
+  out.ahead.kappa = road.kappa();
+  out.ahead.b_left = road.b_left();
+  out.ahead.b_right = road.b_right();
+  out.ahead.distance_to_next_curve = road.distance_to_next_curve();
+}
+
+// A topic with no sample yet counts as stale whatever its reader says.
+template <class Input>
+aras::cw::InputFreshness freshness(bool received, const Input& input) {
+  const aras::runtime::InputStatus status = input.status();
+  return {received && !status.stale, status.reason};
 }
 
 void to_idl(const aras::cw::PreviewManoeuvre& plan, aras::msg::PreviewManoeuvre& out) {
@@ -112,20 +106,18 @@ void to_idl(const aras::cw::WarningDecision& decision, aras::msg::Warning& out) 
   out.reason(decision.reason);
 }
 
-int run(int argc, char** argv) {
-  const std::string config_file = aras::runtime::node_config_file(argc, argv, "cw/cw.yaml");
-  const ConfigNode config = ConfigNode::load_file(config_file);
-  const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
+int run(const ConfigNode& config) {
+  // The rider profiles are files beside cw.yaml.
+  const std::string dir = config.file().substr(0, config.file().find_last_of('/') + 1);
   const aras::cw::CwOptions options = aras::cw::load_cw_options(config, dir + "profiles");
   const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "cw");
   config.finish();
 
-  aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
-                                   options.friction);
+  aras::cw::CurveWarningFunction function(options,
+                                          node_options.clock == aras::runtime::ClockMode::kWall
+                                              ? aras::cw::SolveBudget::kWallClock
+                                              : aras::cw::SolveBudget::kUntimed);
   const double period = 1.0 / options.plan_rate;
-  // A solve may use most of a period, never more than configured.
-  planner.set_max_solve_time(std::min(options.planner.max_solve_time, 0.8 * period));
-  aras::cw::CurveWarning warning(options.warning);
 
   aras::runtime::Node node(node_options);
   auto& preview_writer = node.advertise(aras::bus::kPreview);
@@ -145,70 +137,26 @@ int run(int argc, char** argv) {
     have_road = true;
   });
 
-  aras::cw::RoadAhead road_ahead;
-  // The plan's s axis: distance ridden since start (speed integrated over state stamps). The
-  // road's own s restarts on every road and runs backwards on lanes driven against it, so it
-  // cannot carry the warm start from one plan to the next.
-  double ridden = 0.0;
-  std::uint64_t ridden_stamp = 0;
+  aras::cw::StateInput state_in;
+  aras::cw::RoadInput road_in;
   aras::msg::PreviewManoeuvre preview;
   aras::msg::Warning warning_sample;
   node.every(period, [&] {
-    const double now =
-        aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns()));
-    std::string why;
-    if (!have_state || !state_input.fresh()) {
-      why = "aras/state/vehicle: " + state_input.status().reason;
-    } else if (!have_road || !road_input.fresh()) {
-      why = "aras/road/ahead: " + road_input.status().reason;
-    } else if (!state.valid()) {
-      why = "aras/state/vehicle: fusion reports an invalid state";
-    } else if (!road.valid()) {
-      why = "aras/road/ahead: off the map";
-    } else if (!to_core(road, road_ahead, why)) {
-      node.count_drop();
+    const double now = node.now();
+    state_in.freshness = freshness(have_state, state_input);
+    road_in.freshness = freshness(have_road, road_input);
+    to_core(state, road, state_in);
+    to_core(road, road_in);
+    const aras::cw::StepOutput out = function.step(now, state_in, road_in);
+    if (out.dropped) node.count_drop();
+    if (out.plan != nullptr) {
+      to_idl(*out.plan, preview);
+      preview.state_stamp_ns(state_in.stamp_ns);
+      preview_writer.publish(preview);
     }
-    if (!why.empty()) {
-      to_idl(warning.unavailable(now, why), warning_sample);
-      warning_sample.header().stamp_ns(0);
-      warning_writer.publish(warning_sample);
-      node.set_health(HealthState::kDegraded, why);
-      return;
-    }
-
-    const std::uint64_t stamp = state.header().stamp_ns();
-    if (ridden_stamp != 0 && stamp > ridden_stamp) {
-      ridden +=
-          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - ridden_stamp));
-    }
-    ridden_stamp = stamp;
-    road_ahead.s = ridden;
-    // The road ahead was matched from the state of its stamp; the vehicle has moved on since.
-    const std::uint64_t road_stamp = road.header().stamp_ns();
-    if (road_stamp != 0 && stamp > road_stamp) {
-      road_ahead.offset = std::clamp(
-          state.speed() * aras::runtime::ns_to_s(static_cast<std::int64_t>(stamp - road_stamp)),
-          0.0, 0.5 * road_ahead.length());
-      if (road_ahead.distance_to_next_curve > 0.0) {
-        road_ahead.distance_to_next_curve =
-            std::max(0.0, road_ahead.distance_to_next_curve - road_ahead.offset);
-      }
-    }
-    const auto& plan = planner.plan(to_core(state, road), road_ahead);
-    to_idl(plan, preview);
-    preview.state_stamp_ns(state.header().stamp_ns());
-    preview.header().stamp_ns(0);
-    preview_writer.publish(preview);
-    to_idl(warning.update(now, plan, state.speed(), road_ahead), warning_sample);
-    warning_sample.header().stamp_ns(0);
+    to_idl(out.warning, warning_sample);
     warning_writer.publish(warning_sample);
-    if (plan.status == aras::cw::PlanStatus::kOk) {
-      node.set_health(HealthState::kOk, "");
-    } else {
-      node.set_health(HealthState::kDegraded, plan.status == aras::cw::PlanStatus::kDegraded
-                                                  ? "solver overran or failed: last plan shifted"
-                                                  : "no valid preview manoeuvre");
-    }
+    node.set_health(out.health.state, out.health.reason);
   });
   return node.spin();
 }
@@ -216,13 +164,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "aras-cw: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aras-cw: %s\n", e.what());
-    return 1;
-  }
+  return aras::runtime::run_node(argc, argv, "aras-cw", "cw/cw.yaml", run);
 }

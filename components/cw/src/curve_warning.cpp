@@ -1,22 +1,11 @@
 #include "aras/cw/curve_warning.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <utility>
 
 namespace aras::cw {
 
 namespace {
-
-int rank(WarningLevel level) {
-  switch (level) {
-    case WarningLevel::kCautionary:
-      return 1;
-    case WarningLevel::kImminent:
-      return 2;
-    default:
-      return 0;
-  }
-}
 
 // Linear interpolation of `values` at time `t` of the plan, clamped to its span.
 double at_time(const PreviewManoeuvre& plan, const std::vector<double>& values, double t) {
@@ -30,21 +19,26 @@ double at_time(const PreviewManoeuvre& plan, const std::vector<double>& values, 
   return values[i - 1] + f * (values[i] - values[i - 1]);
 }
 
-}  // namespace
-
-const char* to_string(WarningLevel level) {
-  switch (level) {
-    case WarningLevel::kNone:
-      return "none";
-    case WarningLevel::kCautionary:
-      return "cautionary";
-    case WarningLevel::kImminent:
-      return "imminent";
-    case WarningLevel::kUnavailable:
-      return "unavailable";
+double max_excess(const PreviewManoeuvre& plan, double horizon) {
+  double excess = 0.0;
+  for (std::size_t i = 0; i < plan.size() && plan.t[i] <= horizon; ++i) {
+    excess = std::max(excess, plan.envelope_excess[i]);
   }
-  return "unavailable";
+  return excess;
 }
+
+// The initial jerk falls as the risk grows: its thresholds, in m/s^3, are the filter's.
+warning::LevelFilterOptions level_filter_options(const WarningOptions& o) {
+  warning::LevelFilterOptions f;
+  f.cautionary = o.cautionary_jerk;
+  f.imminent = o.imminent_jerk;
+  f.hysteresis = o.hysteresis;
+  f.hold_time = o.hold_time;
+  f.unavailable_after = o.unavailable_after;
+  return f;
+}
+
+}  // namespace
 
 double initial_jerk(const PreviewManoeuvre& plan, double window) {
   if (plan.size() == 0) return 0.0;
@@ -62,34 +56,13 @@ double initial_jerk(const PreviewManoeuvre& plan, double window) {
   return covered > 0.0 ? area / covered : plan.j_x[0];
 }
 
-CurveWarning::CurveWarning(const WarningOptions& options) : options_(options) {}
+CurveWarning::CurveWarning(const WarningOptions& options)
+    : options_(options), filter_(level_filter_options(options)) {}
 
-WarningLevel CurveWarning::level_from(double jerk, double excess, WarningLevel level) const {
-  // Each threshold is crossed downwards at its value and upwards only past the hysteresis.
-  const int current = rank(level);
-  const double imminent_clear = options_.imminent_jerk + options_.hysteresis;
-  const double cautionary_clear = options_.cautionary_jerk + options_.hysteresis;
+WarningLevel CurveWarning::proposal(double jerk, double excess, WarningLevel current) const {
   if (excess > options_.imminent_excess) return WarningLevel::kImminent;
-  if (jerk <= options_.imminent_jerk || (current == 2 && jerk < imminent_clear)) {
-    return WarningLevel::kImminent;
-  }
-  if (jerk <= options_.cautionary_jerk || (current >= 1 && jerk < cautionary_clear)) {
-    return WarningLevel::kCautionary;
-  }
-  return WarningLevel::kNone;
+  return filter_.classify(jerk, current);
 }
-
-namespace {
-
-double max_excess(const PreviewManoeuvre& plan, double horizon) {
-  double excess = 0.0;
-  for (std::size_t i = 0; i < plan.size() && plan.t[i] <= horizon; ++i) {
-    excess = std::max(excess, plan.envelope_excess[i]);
-  }
-  return excess;
-}
-
-}  // namespace
 
 WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
                                      const RoadAhead& road) const {
@@ -101,19 +74,11 @@ WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
   }
   d.initial_jerk = initial_jerk(plan, options_.jerk_window);
   const double excess = max_excess(plan, options_.excess_horizon);
-  d.level = level_from(d.initial_jerk, excess, WarningLevel::kNone);
+  d.level = proposal(d.initial_jerk, excess, WarningLevel::kNone);
   d.risk_index = 100.0 * std::clamp(d.initial_jerk / options_.full_risk_jerk, 0.0, 1.0);
   if (excess > options_.imminent_excess) d.risk_index = 100.0;
   d.recommended_accel = at_time(plan, plan.a_x, options_.recommendation_time);
   d.distance_to_curve = road.distance_to_next_curve;
-  if (d.distance_to_curve < 0.0) {
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      if (std::abs(plan.kappa[i]) >= options_.curve_curvature) {
-        d.distance_to_curve = plan.s[i] - plan.s[0];
-        break;
-      }
-    }
-  }
   d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1) : -1.0;
   if (excess > options_.imminent_excess) {
     d.reason = "the preview must leave the rider's envelope";
@@ -125,36 +90,26 @@ WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
 
 const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan, double speed,
                                             const RoadAhead& road) {
-  const WarningLevel previous =
-      decision_.level == WarningLevel::kUnavailable ? WarningLevel::kNone : decision_.level;
   if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
-    if (first_failure_at_ < 0.0) first_failure_at_ = now;
-    if (now - first_failure_at_ >= options_.unavailable_after) {
-      return unavailable(
-          now, "no valid preview manoeuvre for " + std::to_string(now - first_failure_at_) + " s");
+    if (filter_.fail(now)) {
+      return unavailable("no valid preview manoeuvre for " +
+                         std::to_string(filter_.failing_for(now)) + " s");
     }
     decision_.reason = "preview failed: level held";
     return decision_;  // hold: a solver failure must not clear a warning
   }
-  first_failure_at_ = -1.0;
-
   WarningDecision d = assess(plan, speed, road);
-  WarningLevel level =
-      level_from(d.initial_jerk, max_excess(plan, options_.excess_horizon), previous);
-  // Escalate one step per plan, so IMMINENT is always preceded by CAUTIONARY.
-  if (rank(level) > rank(previous) + 1) level = WarningLevel::kCautionary;
   // A shifted old plan may raise the level but never lower it.
-  if (plan.status == PlanStatus::kDegraded && rank(level) < rank(previous)) level = previous;
-  // A raised level holds for hold_time before it may drop.
-  if (rank(level) < rank(previous) && now - raised_at_ < options_.hold_time) level = previous;
-  if (rank(level) > rank(previous)) raised_at_ = now;
-  d.level = level;
-  if (level == WarningLevel::kNone) d.reason.clear();
+  d.level = filter_.update(
+      now, proposal(d.initial_jerk, max_excess(plan, options_.excess_horizon), filter_.level()),
+      plan.status == PlanStatus::kDegraded);
+  if (d.level == WarningLevel::kNone) d.reason.clear();
   decision_ = std::move(d);
   return decision_;
 }
 
-const WarningDecision& CurveWarning::unavailable(double, const std::string& reason) {
+const WarningDecision& CurveWarning::unavailable(const std::string& reason) {
+  filter_.set_unavailable();
   decision_ = WarningDecision{};
   decision_.level = WarningLevel::kUnavailable;
   decision_.reason = reason;

@@ -1,21 +1,11 @@
 #include "aras/cw/options.hpp"
 
+#include "aras/vehicle/options.hpp"
+
 namespace aras::cw {
 
 using runtime::ConfigError;
 using runtime::ConfigNode;
-
-VehicleParameters load_vehicle(const ConfigNode& v) {
-  VehicleParameters p;
-  p.m = v.number("m", 50.0, 2000.0);
-  p.h = v.number("h", 0.1, 2.0);
-  p.rho_x = v.number("rho_x", 0.05, 2.0);
-  p.R = v.number("R", 0.1, 1.0);
-  p.r = v.number("r", 0.0, 0.3);
-  p.I_W = v.number("I_W", 0.0, 20.0);
-  p.g = v.number("g", 9.0, 10.0);
-  return p;
-}
 
 FrictionLimits load_friction(const ConfigNode& f) {
   FrictionLimits limits;
@@ -67,7 +57,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
     throw ConfigError(planner.where("min_speed") + ": must be below planner.max_speed");
   }
 
-  o.vehicle = load_vehicle(config.child("vehicle"));
+  o.vehicle = vehicle::load_vehicle(config.child("vehicle"));
   o.friction = load_friction(config.child("friction"));
   o.rider = load_rider_profile(config.text("rider_profile"), profiles_dir);
   if (o.rider.ax_brake_max > o.friction.ax_max || o.rider.ax_accel_max > o.friction.ax_max ||
@@ -87,8 +77,12 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.excess_horizon = warning.number("excess_horizon", 0.1, 30.0);
   w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
   w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
-  w.curve_curvature = warning.number("curve_curvature", 1e-5, 1.0);
   w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);
+  if (warning.has("curve_curvature")) {
+    throw ConfigError(warning.where("curve_curvature") +
+                      ": moved to road/road.yaml, ahead.curve_curvature (the road decides what "
+                      "counts as a curve)");
+  }
   if (w.imminent_jerk >= w.cautionary_jerk) {
     throw ConfigError(warning.where("imminent_jerk") + ": must be below warning.cautionary_jerk");
   }

@@ -2,7 +2,7 @@
 // Ipopt TNLP. Sized once for a node count; every solve only rewrites the problem data and the
 // starting point held in its workspace, so a solve allocates nothing of its own.
 //
-// Variables: z_k (11 values, see NodeVariable) for nodes k = 0..N, stacked node after node.
+// Variables: z_k (11 values, see kNodeVariables) for nodes k = 0..N, stacked node after node.
 // Constraints: the 8 trapezoidal defects of each interval k = 0..N-1, then the 5 path
 // constraints (4 envelope sides, friction ellipse, each <= 1 + envelope excess) of each node.
 #pragma once

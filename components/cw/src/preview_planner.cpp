@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "preview_nlp.hpp"
 
@@ -272,8 +273,11 @@ struct PreviewPlanner::Impl {
 
     nlp->reset_solution();
     const double cap = warm_start ? options.max_solve_time : options.max_cold_solve_time;
-    nlp->set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(cap)));
+    nlp->set_deadline(std::isfinite(cap)
+                          ? started +
+                                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(cap))
+                          : std::chrono::steady_clock::time_point::max());
     Ipopt::IpoptApplication& app = warm_start ? *warm_app : *cold_app;
     bool& used = warm_start ? warm_used : cold_used;
     const Ipopt::SmartPtr<Ipopt::TNLP> problem(GetRawPtr(nlp));
@@ -321,20 +325,6 @@ void PreviewManoeuvre::resize(std::size_t nodes) {
   }
 }
 
-double steady_turn_roll(const VehicleParameters& p, double speed, double yaw_rate) {
-  double roll = std::atan(-speed * yaw_rate / p.g);
-  for (int i = 0; i < 20; ++i) {
-    const double f = roll_acceleration(p, 0.0, roll, yaw_rate, speed);
-    const double h = 1e-7;
-    const double slope = (roll_acceleration(p, 0.0, roll + h, yaw_rate, speed) - f) / h;
-    if (std::abs(slope) < 1e-12) break;
-    const double step = f / slope;
-    roll -= step;
-    if (std::abs(step) < 1e-12) break;
-  }
-  return roll;
-}
-
 double envelope_use(const RiderProfile& rider, double a_x, double a_y) {
   double sides[kEnvelopeSides];
   envelope_sides(rider, a_x, a_y, sides);
@@ -357,6 +347,11 @@ void PreviewPlanner::reset() {
 }
 
 void PreviewPlanner::set_max_solve_time(double seconds) { impl_->options.max_solve_time = seconds; }
+
+void PreviewPlanner::remove_time_caps() {
+  impl_->options.max_solve_time = std::numeric_limits<double>::infinity();
+  impl_->options.max_cold_solve_time = std::numeric_limits<double>::infinity();
+}
 
 const PlannerOptions& PreviewPlanner::options() const { return impl_->options; }
 const RiderProfile& PreviewPlanner::rider() const { return impl_->stage.rider; }

@@ -7,7 +7,33 @@
 #include <cmath>
 
 #include "aras/cw/capability_envelope.hpp"
-#include "aras/cw/vehicle_model.hpp"
+#include "aras/vehicle/vehicle_model.hpp"
+
+namespace aras::cw {
+
+// The OCP's variables at one node: the vehicle model's states and inputs, then the planner's own;
+// its dynamics are the model's.
+using vehicle::kAccel;
+using vehicle::kHeading;
+using vehicle::kJerk;
+using vehicle::kNodeStates;
+using vehicle::kOffset;
+using vehicle::kRoll;
+using vehicle::kRollRate;
+using vehicle::kSpeed;
+using vehicle::kYawAccel;
+using vehicle::kYawJerk;
+using vehicle::kYawRate;
+using vehicle::space_dynamics;
+using vehicle::time_per_metre;
+using vehicle::VehicleParameters;
+// Slack: how far the node's accelerations exceed the capability envelope, in envelope units
+// (0 inside). Heavily penalised, so it is 0 whenever the rider can still be comfortable; it keeps
+// the OCP feasible when the rider is already too fast for the curve [-] >= 0.
+inline constexpr int kEnvelopeExcess = vehicle::kModelVariables;
+inline constexpr int kNodeVariables = kEnvelopeExcess + 1;
+
+}  // namespace aras::cw
 
 namespace aras::cw::detail {
 

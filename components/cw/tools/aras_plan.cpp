@@ -17,6 +17,7 @@
 #include "aras/cw/preview_planner.hpp"
 #include "aras/road/geometry.hpp"
 #include "aras/road/map.hpp"
+#include "aras/road/options.hpp"
 #include "aras/road/road_ahead.hpp"
 #include "aras/runtime/json_writer.hpp"
 #include "aras/runtime/paths.hpp"
@@ -227,6 +228,11 @@ int run(int argc, char** argv) {
                      "' exceeds the friction limits");
   }
 
+  // The road ahead as the road node samples it, curves included: its section of the road's file.
+  const aras::road::RoadAheadOptions road_options = aras::road::load_road_ahead_options(
+      aras::runtime::ConfigNode::load_file(aras::runtime::config_dir() + "/road/road.yaml")
+          .child("ahead"));
+
   aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
                                    options.friction);
   aras::cw::CurveWarning warning(options.warning);
@@ -252,12 +258,11 @@ int run(int argc, char** argv) {
     const double travelled = args.approach ? path[k].distance : 0.0;
     const double horizon =
         std::max(options.planner.min_horizon, options.planner.horizon_time * *args.speed) + 50.0;
-    aras::road::RoadAheadOptions ahead_options;
+    aras::road::RoadAheadOptions ahead_options = road_options;
     ahead_options.length = horizon;
-    ahead_options.step = 1.0;
-    ahead_options.curve_curvature = options.warning.curve_curvature;
     const aras::road::RoadAhead ahead = aras::road::road_ahead(map, here, ahead_options);
-    const aras::cw::RoadAhead planner_road = to_planner(ahead, *args.s0 + travelled, 1.0);
+    const aras::cw::RoadAhead planner_road =
+        to_planner(ahead, *args.s0 + travelled, ahead_options.step);
 
     aras::cw::VehicleState state;
     state.speed = std::sqrt(std::max(*args.speed * *args.speed + 2.0 * args.ax * travelled, 0.25));
@@ -266,9 +271,9 @@ int run(int argc, char** argv) {
     state.heading = args.alpha;
     const double kappa = ahead.samples.empty() ? 0.0 : ahead.samples.front().kappa;
     state.yaw_rate = (k == 0 && args.yaw_rate) ? *args.yaw_rate : state.speed * kappa;
-    state.roll = (k == 0 && args.roll)
-                     ? *args.roll
-                     : aras::cw::steady_turn_roll(options.vehicle, state.speed, state.yaw_rate);
+    state.roll = (k == 0 && args.roll) ? *args.roll
+                                       : aras::vehicle::steady_turn_roll(
+                                             options.vehicle, state.speed, state.yaw_rate);
     if (k > 0) time += 2.0 * step / (previous_speed + state.speed);
     previous_speed = state.speed;
 

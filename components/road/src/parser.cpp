@@ -70,10 +70,12 @@ Cubic cubic(const Context& ctx, const pugi::xml_node& node, const char* s_name) 
   return c;
 }
 
-// Speeds in m/s; "no limit" and "undefined" mean none.
+// Speeds in m/s. "no limit" says that none applies; "undefined" only that the file does not know
+// it, which is not the same to a rider.
 double speed(const Context& ctx, const pugi::xml_node& node) {
   const std::string max = text(ctx, node, "max");
-  if (max == "no limit" || max == "undefined") return kNoSpeedLimit;
+  if (max == "no limit") return kNoSpeedLimit;
+  if (max == "undefined") return kUnsetSpeedLimit;
   const double value = number(ctx, node, "max");
   if (value < 0.0) ctx.fail("speed: negative max");
   const std::string unit = node.attribute("unit").as_string("m/s");

@@ -1,18 +1,20 @@
 // The warning logic of paper 2.2: the rider is faster than the safe-optimal preview when the
-// plan's first values of longitudinal jerk turn sharply negative. Two thresholds give CAUTIONARY
-// and IMMINENT; hysteresis and a hold time keep the level from chattering. A rider already
-// slowing as the plan does sees a gentle initial jerk, so gets no warning.
+// plan's first values of longitudinal jerk turn sharply negative. The initial jerk is the risk
+// measure of the shared warning-level filter (thresholds for CAUTIONARY and IMMINENT, hysteresis
+// and hold time against chattering); a plan that must leave the rider's envelope is IMMINENT
+// whatever its jerk. A rider already slowing as the plan does sees a gentle initial jerk, so gets
+// no warning.
 #pragma once
 
 #include <string>
 
 #include "aras/cw/types.hpp"
+#include "aras/warning/level_filter.hpp"
 
 namespace aras::cw {
 
-enum class WarningLevel { kNone, kCautionary, kImminent, kUnavailable };
-
-const char* to_string(WarningLevel level);
+// The curve warning speaks the levels every ARAS function shares.
+using warning::WarningLevel;
 
 struct WarningOptions {
   double jerk_window = 0.3;       // initial jerk = mean j_x over the plan's first [s] >= 0
@@ -26,7 +28,6 @@ struct WarningOptions {
   double excess_horizon = 3.0;       // how far ahead the excess is looked for [s] > 0
   double recommendation_time = 0.5;  // recommended acceleration: plan a_x this far ahead [s]
   double full_risk_jerk = -8.0;      // initial jerk of a 100 % risk index [m/s^3] < imminent
-  double curve_curvature = 0.002;    // |kappa| from which the road counts as a curve [1/m] > 0
   double unavailable_after = 1.0;    // failed plans for this long make the warning UNAVAILABLE [s]
 };
 
@@ -48,8 +49,8 @@ class CurveWarning {
   explicit CurveWarning(const WarningOptions& options);
 
   // One plan on its own: its level straight from the thresholds, no history (for one-shot
-  // tools). `road` gives the distance to the next curve when it knows it; otherwise the plan's
-  // own curvature does.
+  // tools). The distance to the next curve is the road ahead's: the digital road alone decides
+  // what counts as a curve.
   WarningDecision assess(const PreviewManoeuvre& plan, double speed, const RoadAhead& road) const;
 
   // One plan of a sequence at monotonic time `now`: assess() plus hysteresis, hold time,
@@ -57,18 +58,17 @@ class CurveWarning {
   const WarningDecision& update(double now, const PreviewManoeuvre& plan, double speed,
                                 const RoadAhead& road);
   // Inputs stale or invalid: UNAVAILABLE until the next update with a plan.
-  const WarningDecision& unavailable(double now, const std::string& reason);
+  const WarningDecision& unavailable(const std::string& reason);
 
   const WarningDecision& decision() const { return decision_; }
   const WarningOptions& options() const { return options_; }
 
  private:
-  WarningLevel level_from(double jerk, double excess, WarningLevel current) const;
+  WarningLevel proposal(double jerk, double excess, WarningLevel current) const;
 
   WarningOptions options_;
+  warning::LevelFilter filter_;
   WarningDecision decision_;
-  double raised_at_ = -1e300;       // when the level last rose [s]
-  double first_failure_at_ = -1.0;  // start of the current run of failed plans, -1 none [s]
 };
 
 }  // namespace aras::cw

@@ -7,15 +7,15 @@
 #include "aras/cw/capability_envelope.hpp"
 #include "aras/cw/curve_warning.hpp"
 #include "aras/cw/preview_planner.hpp"
-#include "aras/cw/vehicle_model.hpp"
 #include "aras/runtime/config.hpp"
+#include "aras/vehicle/vehicle_model.hpp"
 
 namespace aras::cw {
 
 struct CwOptions {
   double plan_rate = 10.0;  // plans per second, as fast as the solver allows up to this [Hz]
   PlannerOptions planner;
-  VehicleParameters vehicle;
+  aras::vehicle::VehicleParameters vehicle;
   FrictionLimits friction;
   RiderProfile rider;
   WarningOptions warning;
@@ -28,8 +28,7 @@ CwOptions load_cw_options(const runtime::ConfigNode& config, const std::string& 
 // NAME (a file NAME.yaml in profiles_dir) or a path to a YAML profile file.
 RiderProfile load_rider_profile(const std::string& name_or_file, const std::string& profiles_dir);
 
-// The vehicle and friction sections alone, for tools that take them from the same file.
-VehicleParameters load_vehicle(const runtime::ConfigNode& section);
+// The friction section alone, for tools that take it from the same file.
 FrictionLimits load_friction(const runtime::ConfigNode& section);
 
 }  // namespace aras::cw

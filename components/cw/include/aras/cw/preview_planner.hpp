@@ -9,7 +9,7 @@
 
 #include "aras/cw/capability_envelope.hpp"
 #include "aras/cw/types.hpp"
-#include "aras/cw/vehicle_model.hpp"
+#include "aras/vehicle/vehicle_model.hpp"
 
 namespace aras::cw {
 
@@ -44,7 +44,7 @@ struct PlannerOptions {
 
 class PreviewPlanner {
  public:
-  PreviewPlanner(const PlannerOptions& options, const VehicleParameters& vehicle,
+  PreviewPlanner(const PlannerOptions& options, const vehicle::VehicleParameters& vehicle,
                  const RiderProfile& rider, const FrictionLimits& friction);
   ~PreviewPlanner();
   PreviewPlanner(const PreviewPlanner&) = delete;
@@ -61,6 +61,9 @@ class PreviewPlanner {
   // Changes the wall-time cap of the following warm-started solves (the node fits it to its
   // planning period).
   void set_max_solve_time(double seconds);
+  // Solves run to convergence within the iteration cap, however long they take (simulated time,
+  // where a step takes none, and behaviour tests that judge decisions, not speed).
+  void remove_time_caps();
 
   const PlannerOptions& options() const;
   const RiderProfile& rider() const;

@@ -50,7 +50,7 @@ struct OffsetPose {
 OffsetPose offset_pose(const Road& road, double s, const Offset& offset);
 
 // Speed limit of lane `id` at s: the lane's own record, else the road type's [m/s]; NaN where
-// none is set, +inf for "no limit".
+// it is not known, +inf for "no limit".
 double speed_limit(const Road& road, double s, int id);
 
 // Heading wrapped to (-pi, pi].

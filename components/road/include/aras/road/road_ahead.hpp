@@ -35,13 +35,13 @@ struct AheadSample {
   double distance = 0.0;  // along the lane centre from the start [m]
   const Road* road = nullptr;
   int lane = 0;
-  double s = 0.0;            // on that road's reference line [m]
-  double x = 0.0, y = 0.0;   // lane centre in the map frame [m]
-  double hdg = 0.0;          // driving direction [rad]
-  double kappa = 0.0;        // lane centre curvature, + turning left [1/m]
-  double b_left = 0.0;       // lane centre to the left border, > 0 [m]
-  double b_right = 0.0;      // lane centre to the right border, < 0 [m]
-  double speed_limit = 0.0;  // [m/s], NaN unset, +inf no limit
+  double s = 0.0;                         // on that road's reference line [m]
+  double x = 0.0, y = 0.0;                // lane centre in the map frame [m]
+  double hdg = 0.0;                       // driving direction [rad]
+  double kappa = 0.0;                     // lane centre curvature, + turning left [1/m]
+  double b_left = 0.0;                    // lane centre to the left border, > 0 [m]
+  double b_right = 0.0;                   // lane centre to the right border, < 0 [m]
+  double speed_limit = kUnsetSpeedLimit;  // [m/s], NaN not known, +inf no limit
 };
 
 struct RoadAhead {

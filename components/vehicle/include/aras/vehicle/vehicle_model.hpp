@@ -8,15 +8,15 @@
 // alpha the heading relative to the lane direction, positive left; kappa(s) the curvature of the
 // lane centre, positive turning left.
 //   ds/dt = u cos(alpha) / (1 - n kappa),  dn/dt = u sin(alpha),  dalpha/dt = omega_psi - kappa
-//   ds/dt
 #pragma once
 
 #include <cmath>
 
-namespace aras::cw {
+namespace aras::vehicle {
 
-// The decision variables of one node: the 8 states the space-domain model integrates (the 9th
-// state of the paper, s, is the independent variable here) followed by the 2 inputs.
+// The variables of one node: the 8 states the space-domain model integrates (the 9th state of the
+// paper, s, is the independent variable here) followed by the 2 inputs. A planner that needs more
+// per node (the curve warning's envelope slack) appends them after these.
 enum NodeVariable : int {
   kRollRate = 0,  // omega_phi [rad/s]
   kRoll,          // phi, + right [rad]
@@ -28,14 +28,10 @@ enum NodeVariable : int {
   kHeading,       // alpha, + left [rad]
   kJerk,          // input j_x [m/s^3]
   kYawJerk,       // input j_psi [rad/s^3]
-  // Slack: how far the node's accelerations exceed the capability envelope, in envelope units
-  // (0 inside). Heavily penalised, so it is 0 whenever the rider can still be comfortable; it
-  // keeps the OCP feasible when the rider is already too fast for the curve [-] >= 0.
-  kEnvelopeExcess,
 };
 inline constexpr int kNodeStates = 8;
 inline constexpr int kNodeInputs = 2;
-inline constexpr int kNodeVariables = kNodeStates + kNodeInputs + 1;
+inline constexpr int kModelVariables = kNodeStates + kNodeInputs;
 
 // Sport-tourer with rider (issue defaults); Fig. 2 of the paper names them.
 struct VehicleParameters {
@@ -75,7 +71,8 @@ T time_per_metre(const T& speed, const T& offset, const T& heading, double kappa
   return (1.0 - offset * kappa) / (speed * cos(heading));
 }
 
-// The space-domain state derivative dx/ds (8 values) at node variables z (10 values).
+// The space-domain state derivative dx/ds (8 values) at node variables z (the first kModelVariables
+// are read).
 template <class T>
 void space_dynamics(const VehicleParameters& p, const T* z, double kappa, T* dx_ds) {
   using std::sin;
@@ -94,4 +91,4 @@ void space_dynamics(const VehicleParameters& p, const T* z, double kappa, T* dx_
 // all rates and accelerations zero), by Newton iteration from the ideal tan(phi) = -u w / g.
 double steady_turn_roll(const VehicleParameters& p, double speed, double yaw_rate);
 
-}  // namespace aras::cw
+}  // namespace aras::vehicle
