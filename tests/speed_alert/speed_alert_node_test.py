@@ -1,0 +1,94 @@
+"""The speed alert node on the bus, in lockstep time under aras-clock (so that the machine's load
+cannot change a decision). A rider holding 100 km/h towards a 50 km/h limit 300 m ahead hears of it
+as CAUTIONARY about 207 m before it (reaction margin plus comfortable braking to 55 km/h), then
+IMMINENT inside it; a rider at a legal 45 km/h through the same change is never warned. The feeder
+records every aras/warning sample.
+
+usage: speed_alert_node_test.py ARAS_SPEED_ALERT SPEED_FEEDER ARAS_CLOCK
+"""
+
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+from process_harness import Process, check  # noqa: E402
+
+NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
+SPEED_ALERT = 1  # ARAS_FUNCTION_SPEED_ALERT
+KMH = 1 / 3.6
+ZONE = 300.0  # where the 50 km/h limit starts [m]
+
+
+def lockstep_ride(alert, feeder, clock, speed, zone, duration):
+    """Every SPEED_ALERT warning the feeder received riding at `speed` [m/s] for `duration` [s]
+    towards a 50 km/h limit from `zone` [m] on."""
+    lockstep = {"ARAS_CLOCK": "lockstep"}
+    node = Process([alert], env=lockstep, name="aras-speed-alert")
+    rider = Process([feeder, "--speed", repr(speed), "--zone-start", repr(zone)], env=lockstep,
+                    name="speed_feeder")
+    try:
+        owner = Process([clock, "--step", "0.01", "--duration", repr(duration), "--participants",
+                         "speed_alert,speed_feeder"], name="aras-clock")
+        code = owner.wait(240)
+        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
+        samples = []
+        while True:
+            line = rider.next_line(0.5)
+            if line is None:
+                break
+            samples.append(json.loads(line))
+    finally:
+        rider.stop()
+        node.stop()
+    warnings = [s for s in samples if s["function"] == SPEED_ALERT]
+    check(len(warnings) >= 9 * duration, "%d warnings in %g s at 10 Hz" % (len(warnings), duration))
+    return warnings
+
+
+def too_fast(alert, feeder, clock):
+    warnings = lockstep_ride(alert, feeder, clock, 100 * KMH, ZONE, 12.5)  # the zone at 10.8 s
+    judged = [w for w in warnings if w["level"] != UNAVAILABLE]
+    check(all(w["t"] < 0.5 for w in warnings if w["level"] == UNAVAILABLE),
+          "UNAVAILABLE only before the first inputs")
+    first = next(w for w in judged if w["level"] != NONE)
+    check(first["level"] == CAUTIONARY, "CAUTIONARY first: %r" % first)
+    check(190 <= first["distance_to_event"] <= 215,
+          "first warning %.0f m before the 50 km/h limit" % first["distance_to_event"])
+    check(abs(first["position"] + first["distance_to_event"] - ZONE) < 5,
+          "distance to the zone's start: %r" % first)
+    check(first["recommended_accel"] == -1.5, "advice is the comfortable deceleration: %r" % first)
+    for w in judged:
+        if w["position"] < first["position"]:
+            check(w["level"] == NONE, "warned %.0f m before the limit" % (ZONE - w["position"]))
+        elif w["position"] < ZONE:
+            check(w["level"] == CAUTIONARY, "CAUTIONARY all the way to the limit: %r" % w)
+    inside = [w for w in judged if w["position"] >= ZONE + 6]  # two steps after entering it
+    check(len(inside) >= 10, "%d warnings inside the 50 km/h zone" % len(inside))
+    for w in inside:
+        check(w["level"] == IMMINENT and w["distance_to_event"] == 0,
+              "IMMINENT inside the zone at 100 km/h: %r" % w)
+    check("where the limit is 13.9 m/s (50 km/h)" in inside[0]["reason"],
+          "reason: %r" % inside[0])
+    return first
+
+
+def legal(alert, feeder, clock):
+    zone = 100.0
+    warnings = lockstep_ride(alert, feeder, clock, 45 * KMH, zone, 10.0)  # the zone at 8 s
+    judged = [w for w in warnings if w["level"] != UNAVAILABLE]
+    check(any(w["position"] > zone + 10 for w in judged), "rode into the 50 km/h zone")
+    for w in judged:
+        check(w["level"] == NONE, "warned at a legal 45 km/h: %r" % w)
+
+
+def main(alert, feeder, clock):
+    first = too_fast(alert, feeder, clock)
+    legal(alert, feeder, clock)
+    print("CAUTIONARY %.0f m (%.1f s) before the 50 km/h limit at 100 km/h; none at 45 km/h"
+          % (first["distance_to_event"], first["time_to_event"]))
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
+    print("speed alert node: passed")
