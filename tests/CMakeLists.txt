@@ -12,7 +12,7 @@ add_subdirectory(speed_alert)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
 add_test(NAME style.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh)
-add_test(NAME build.packages_cover_what_the_build_uses
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/build/packages_test.py
+add_test(NAME packaging.packages_cover_what_the_build_uses
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/packages_test.py
                  ${CMAKE_SOURCE_DIR}/deploy/aras ${CMAKE_BINARY_DIR})
-set_tests_properties(build.packages_cover_what_the_build_uses PROPERTIES TIMEOUT 120)
+set_tests_properties(packaging.packages_cover_what_the_build_uses PROPERTIES TIMEOUT 120)
