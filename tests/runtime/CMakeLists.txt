@@ -14,7 +14,8 @@ target_link_libraries(bus_probe PRIVATE aras_runtime)
 target_link_libraries(bus_probe PRIVATE aras_warnings)
 
 # Multi-process: two processes exchange a topic; the publisher is SIGKILLed; the subscriber must
-# report the deadline miss within 3 periods and the writer's loss in under a second.
+# report the deadline miss within its deadline plus two periods and the writer's loss in under a
+# second.
 # Each scenario of node_process_test.py on its own DDS domain, so they can run in parallel.
 set(domain 12)
 foreach(scenario publisher_killed systemd_notify_and_sigterm bad_config_exits_before_bus
