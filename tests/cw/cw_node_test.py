@@ -7,37 +7,20 @@ inputs die, and says so before they ever came.
 usage: cw_node_test.py ARAS_CW CW_FEEDER ARAS_TOPIC ARAS_CLOCK
 """
 
-import json
 import os
 import signal
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check, monotonic_ns  # noqa: E402
+from process_harness import Process, check, lockstep_run, monotonic_ns  # noqa: E402
 
 NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
 FEEDER = ["--speed", "25", "--distance", "260", "--radius", "50"]
 
 
 def lockstep_approach(cw, feeder, clock):
-    lockstep = {"ARAS_CLOCK": "lockstep"}
-    node = Process([cw], env=lockstep, name="aras-cw")
-    rider = Process([feeder] + FEEDER, env=lockstep, name="feeder")
-    try:
-        # 260 m at 25 m/s: the curve starts at 10.4 s.
-        owner = Process([clock, "--step", "0.01", "--duration", "11", "--participants",
-                         "cw,cw_feeder"], name="aras-clock")
-        code = owner.wait(600)
-        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
-        samples = []
-        while True:
-            line = rider.next_line(0.5)
-            if line is None:
-                break
-            samples.append(json.loads(line))
-    finally:
-        rider.stop()
-        node.stop()
+    # 260 m at 25 m/s: the curve starts at 10.4 s.
+    samples = lockstep_run(clock, [("cw_feeder", [feeder] + FEEDER), ("cw", [cw])], 11)
     warnings = [s for s in samples if s["topic"] == "aras/warning"]
     previews = [s for s in samples if s["topic"] == "aras/cw/preview"]
     check(len(previews) >= 100, "%d previews in 11 s at 10 Hz" % len(previews))

@@ -11,13 +11,9 @@ add_test(NAME road.aras_road_cli
                  $<TARGET_FILE:aras-road> ${CMAKE_SOURCE_DIR}/tests/data/roads)
 set_tests_properties(road.aras_road_cli PROPERTIES TIMEOUT 60)
 
-add_executable(state_feeder state_feeder.cpp)
-target_link_libraries(state_feeder PRIVATE aras_runtime)
-target_link_libraries(state_feeder PRIVATE aras_warnings)
-
 add_test(NAME road.node_and_chain_to_warning
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/road_node_test.py
-                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:state_feeder>
+                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:lockstep_rider>
                  $<TARGET_FILE:aras-topic>)
 set_tests_properties(road.node_and_chain_to_warning PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "ARAS_DOMAIN_ID=22")

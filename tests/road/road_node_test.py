@@ -5,7 +5,7 @@ A vehicle runs down the 400 m straight of config/maps/approach_curve.xodr at 25 
 shrinking); off the map the road ahead is invalid and the cw node's warning UNAVAILABLE. (The
 chain's warnings before the curve: tests/runtime/lockstep_test.py, in lockstep time.)
 
-usage: road_node_test.py ARAS_ROAD_NODE ARAS_CW STATE_FEEDER ARAS_TOPIC
+usage: road_node_test.py ARAS_ROAD_NODE ARAS_CW LOCKSTEP_RIDER ARAS_TOPIC
 """
 
 import os

@@ -83,7 +83,7 @@ add_test(NAME runtime.cli_of_every_program
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                  $<TARGET_FILE:aras-topic> $<TARGET_FILE:aras-road> $<TARGET_FILE:aras-road-node>
                  $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-clock> $<TARGET_FILE:bus_probe>
-                 $<TARGET_FILE:state_feeder> $<TARGET_FILE:lockstep_rider>
+                 $<TARGET_FILE:lockstep_rider>
                  $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-speed-alert>)
 set_tests_properties(runtime.cli_of_every_program PROPERTIES TIMEOUT 120
                      ENVIRONMENT "ARAS_DOMAIN_ID=25")

@@ -4,7 +4,7 @@ code 2 with exactly one line on stderr, "PROGRAM: ...", naming the flag or word.
 decided before a program joins the bus.
 
 usage: cli_test.py ARAS_TOPIC ARAS_ROAD ARAS_ROAD_NODE ARAS_GATEWAY ARAS_CLOCK BUS_PROBE
-                   STATE_FEEDER LOCKSTEP_RIDER ARAS_CW ARAS_SPEED_ALERT
+                   LOCKSTEP_RIDER ARAS_CW ARAS_SPEED_ALERT
 """
 
 import os
@@ -44,7 +44,7 @@ def expect_error(program, args, names):
     return lines[0]
 
 
-def main(topic, road, road_node, gateway, clock, probe, feeder, rider, cw, speed_alert):
+def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert):
     # (program, arguments that make a valid start, a flag that takes a value, a numeric flag)
     programs = [
         ([topic], ["list"], "--wait", "--wait"),
@@ -58,7 +58,6 @@ def main(topic, road, road_node, gateway, clock, probe, feeder, rider, cw, speed
         ([clock], [], "--participants", "--step"),
         ([probe], ["sub"], "--config", None),
         ([probe], ["pub"], "--rate", "--rate"),
-        ([feeder], [], "--yaw", "--speed"),
         ([rider], [], "--x", "--y"),
     ]
     for program, start, value_flag, number_flag in programs:
@@ -88,5 +87,5 @@ def main(topic, road, road_node, gateway, clock, probe, feeder, rider, cw, speed
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:11])
+    main(*sys.argv[1:10])
     print("cli of every program: passed")

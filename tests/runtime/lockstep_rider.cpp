@@ -1,7 +1,8 @@
 // Test helper process: a rider holding speed on a straight line of the map (aras/state/vehicle
 // every 10 ms of the node's clock) and the recorder of what the chain answers: one JSON line per
 // aras/warning and aras/cw/preview sample received, every number in C99 hex-float notation so
-// that two runs compare bit for bit. Run with node.clock lockstep under a clock owner.
+// that two runs compare bit for bit. Feeds the road node in any clock mode; in lockstep under a
+// clock owner its record is deterministic.
 //   lockstep_rider --x X --y Y --yaw RAD --speed MPS
 #include <cinttypes>
 #include <cmath>
@@ -69,8 +70,9 @@ int main(int argc, char** argv) {
     state.valid(true);
     state.yaw(yaw);
     state.speed(speed);
+    const double start = node.now();  // simulated time: 0, the first step's
     node.every(0.01, [&] {
-      const double d = speed * node.now();
+      const double d = speed * (node.now() - start);
       state.x(x + d * std::cos(yaw));
       state.y(y + d * std::sin(yaw));
       writer.publish(state);

@@ -7,12 +7,11 @@ records every aras/warning sample.
 usage: speed_alert_node_test.py ARAS_SPEED_ALERT SPEED_FEEDER ARAS_CLOCK
 """
 
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import check, lockstep_run  # noqa: E402
 
 NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
 SPEED_ALERT = 1  # ARAS_FUNCTION_SPEED_ALERT
@@ -23,24 +22,9 @@ ZONE = 300.0  # where the 50 km/h limit starts [m]
 def lockstep_ride(alert, feeder, clock, speed, zone, duration):
     """Every SPEED_ALERT warning the feeder received riding at `speed` [m/s] for `duration` [s]
     towards a 50 km/h limit from `zone` [m] on."""
-    lockstep = {"ARAS_CLOCK": "lockstep"}
-    node = Process([alert], env=lockstep, name="aras-speed-alert")
-    rider = Process([feeder, "--speed", repr(speed), "--zone-start", repr(zone)], env=lockstep,
-                    name="speed_feeder")
-    try:
-        owner = Process([clock, "--step", "0.01", "--duration", repr(duration), "--participants",
-                         "speed_alert,speed_feeder"], name="aras-clock")
-        code = owner.wait(240)
-        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
-        samples = []
-        while True:
-            line = rider.next_line(0.5)
-            if line is None:
-                break
-            samples.append(json.loads(line))
-    finally:
-        rider.stop()
-        node.stop()
+    samples = lockstep_run(clock, [
+        ("speed_feeder", [feeder, "--speed", repr(speed), "--zone-start", repr(zone)]),
+        ("speed_alert", [alert])], duration, timeout=240)
     warnings = [s for s in samples if s["function"] == SPEED_ALERT]
     check(len(warnings) >= 9 * duration, "%d warnings in %g s at 10 Hz" % (len(warnings), duration))
     return warnings

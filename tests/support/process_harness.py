@@ -78,3 +78,25 @@ class Process:
 def check(condition, message):
     if not condition:
         raise AssertionError(message)
+
+
+def lockstep_run(clock, participants, duration, timeout=600):
+    """Runs `participants` ((component, args) pairs, args[0] the program) in lockstep under
+    `clock` (aras-clock) for `duration` simulated seconds, and returns what the first one, the
+    recorder, printed as JSON lines."""
+    lockstep = {"ARAS_CLOCK": "lockstep"}
+    nodes = [Process(args, env=lockstep, name=component) for component, args in participants]
+    try:
+        owner = Process([clock, "--step", "0.01", "--duration", repr(duration), "--participants",
+                         ",".join(component for component, _ in participants)], name="aras-clock")
+        code = owner.wait(timeout)
+        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
+        samples = []
+        while True:
+            line = nodes[0].next_line(0.5)
+            if line is None:
+                return samples
+            samples.append(json.loads(line))
+    finally:
+        for process in reversed(nodes):
+            process.stop()

@@ -241,9 +241,11 @@ class Subscription final : public SubscriptionBase {
     }
   }
 
-  void use(const Sample& sample, const std::string& id) {
+  // `sample` is spent: swapped into latest_ rather than copied, so that no sample is copied on
+  // its way to the component and both buffers keep their capacity.
+  void use(Sample& sample, const std::string& id) {
     accepted(bus::instance_of(sample), id, sample.header().source());
-    latest_ = sample;
+    std::swap(latest_, sample);
     have_latest_ = true;
     if (on_sample_) on_sample_(latest_);
   }
