@@ -1,6 +1,9 @@
 # CAN/DDS gateway (gateway/): which DBC signals feed which bus fields, and which bus topics go
-# back on CAN. A different vehicle needs a new DBC and this file, not new code. Signal values
-# are physical (DBC factor and offset applied) times `scale` (to SI where the DBC unit is not).
+# back on CAN. A different vehicle needs a new DBC and this file, not new code. Fields are the
+# IDL's member names (idl/); signal values are physical (DBC factor and offset applied) times
+# `scale` (to SI where the DBC unit is not). Enum fields map by enumerator name, both ways:
+# `values: {ENUMERATOR: DBC raw value}`; a raw value or an enumerator not listed is not passed on
+# (a counted drop, named in aras/health).
 
 node:
   startup_timeout: 2.0
@@ -29,7 +32,7 @@ receive:
       altitude: GNSS_Velocity.GNSS_Altitude
       speed: GNSS_Velocity.GNSS_Speed
       course: {signal: GNSS_Velocity.GNSS_Course, scale: 0.017453292519943295}   # deg -> rad
-      fix_type: GNSS_Velocity.GNSS_FixType
+      fix_type: {signal: GNSS_Velocity.GNSS_FixType, values: {GNSS_FIX_NONE: 0, GNSS_FIX_DEAD_RECKONING: 1, GNSS_FIX_2D: 2, GNSS_FIX_3D: 3, GNSS_FIX_GNSS_DEAD_RECKONING: 4, GNSS_FIX_RTK_FLOAT: 5, GNSS_FIX_RTK_FIXED: 6}}
       satellites: GNSS_Velocity.GNSS_NumSats
       horizontal_accuracy: GNSS_Velocity.GNSS_HorizontalAccuracy
     validity:

@@ -18,7 +18,7 @@
 #include "aras/gateway/frame_check.hpp"
 #include "aras/gateway/signal_codec.hpp"
 #include "aras/runtime/cli.hpp"
-#include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/json.hpp"
 
 namespace {
 
@@ -57,31 +57,22 @@ int decode_main(const DecodeArguments& args) {
       if (bus->end_of_input()) break;
       continue;
     }
-    aras::runtime::JsonWriter out;
-    out.begin_object();
-    out.field("timestamp", frame.timestamp);
-    out.field("channel", frame.channel);
-    out.field("id", static_cast<std::uint64_t>(frame.id));
-    out.field("extended", frame.extended);
+    aras::runtime::Json out = {{"timestamp", frame.timestamp},
+                               {"channel", frame.channel},
+                               {"id", frame.id},
+                               {"extended", frame.extended}};
     const FrameCheck check = check_frame(dbc, frame, checker, decoded);
     const DbcMessage* message = check.message;
     const std::string& error = check.error;
-    if (message != nullptr) {
-      out.field("message", message->name);
-    } else {
-      out.key("message");
-      out.null();
-    }
-    out.field("valid", error.empty());
-    if (!error.empty()) out.field("error", error);
+    out["message"] =
+        message != nullptr ? aras::runtime::Json(message->name) : aras::runtime::Json(nullptr);
+    out["valid"] = error.empty();
+    if (!error.empty()) out["error"] = error;
     if (message != nullptr && error.empty()) {
-      out.key("signals");
-      out.begin_object();
-      for (const DecodedSignal& d : decoded) out.field(d.signal->name, d.value);
-      out.end_object();
+      aras::runtime::Json& signals = out["signals"] = aras::runtime::Json::object();
+      for (const DecodedSignal& d : decoded) signals[d.signal->name] = d.value;
     }
-    out.end_object();
-    std::printf("%s\n", out.str().c_str());
+    std::printf("%s\n", aras::runtime::dump_json(out).c_str());
     std::fflush(stdout);
     ++printed;
   }

@@ -83,12 +83,14 @@ def main(plan, road):
         "unreadable file": ["--road", "/nonexistent.xodr", "--s0", "0", "--speed", "20"],
         "missing speed": ["--road", road, "--s0", "0"],
         "unknown profile": ["--road", road, "--s0", "0", "--speed", "20", "--profile", "reckless"],
+        "unknown road": ["--road", road, "--road-id", "999", "--s0", "0", "--speed", "20"],
     }
     for what, args in bad.items():
         result = run([plan] + args)
         check(result.returncode == 2, "%s: exit %d, expected 2" % (what, result.returncode))
-        check(result.stderr.startswith("aras-plan: ") and result.stdout == "",
-              "%s: %r" % (what, result.stderr))
+        check(result.stderr.startswith("aras-plan: ") and result.stdout == ""
+              and len(result.stderr.splitlines()) == 1,
+              "%s: one line, no usage: %r" % (what, result.stderr))
 
 
 if __name__ == "__main__":

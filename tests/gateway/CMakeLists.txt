@@ -1,4 +1,4 @@
-add_executable(gateway_unit_tests dbc_codec_test.cpp mapping_test.cpp)
+add_executable(gateway_unit_tests dbc_codec_test.cpp mapping_test.cpp gateway_test.cpp)
 target_link_libraries(gateway_unit_tests PRIVATE aras_gateway_core GTest::gtest_main)
 target_compile_definitions(gateway_unit_tests PRIVATE
   ARAS_CAN_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/can"

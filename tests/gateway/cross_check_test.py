@@ -103,11 +103,12 @@ def canmatrix_cross_check(gateway, dbc):
 def python_can_cross_check(gateway, dbc):
     db = canmatrix.formats.loadp_flat(dbc)
     frames = [f for f in random_frames(db, random.Random(9), 2)]
-    receiver = Process([gateway, "--decode", "--dbc", dbc, "--can", "udp-multicast://",
+    # A port of its own (not the default 43113), so no other test's frames reach it.
+    receiver = Process([gateway, "--decode", "--dbc", dbc, "--can", "udp-multicast://239.74.163.2:43121",
                         "--count", str(len(frames)), "--timeout", "30"], name="gateway")
     try:
         time.sleep(0.5)  # joined the group
-        with can.Bus(interface="udp_multicast", channel="239.74.163.2", port=43113) as bus:
+        with can.Bus(interface="udp_multicast", channel="239.74.163.2", port=43121) as bus:
             for fid, payload, _ in frames:
                 bus.send(can.Message(arbitration_id=fid, data=bytes(payload),
                                      is_extended_id=False))

@@ -84,10 +84,12 @@ def first(process, what, predicate=lambda s: True, timeout=10.0):
 def main(gateway, topic, cw, dbc):
     db = canmatrix.formats.loadp_flat(dbc)
     record = tempfile.NamedTemporaryFile(suffix=".log", delete=False).name
-    node = Process([gateway, "--record", record], name="aras-gateway")
+    # A multicast port of its own (not the shipped 43113), as its DDS domain is its own.
+    node = Process([gateway, "--record", record, "--can", "udp-multicast://239.74.163.2:43122"],
+                   name="aras-gateway")
     echoes = {t: Process([topic, "echo", "aras/sensor/" + t, "--json"], name=t)
               for t in ("imu", "gnss", "vehicle", "radar")}
-    bus = can.Bus(interface="udp_multicast", channel="239.74.163.2", port=43113)
+    bus = can.Bus(interface="udp_multicast", channel="239.74.163.2", port=43122)
     sender = Sender(db, bus)
     planner = None
     try:

@@ -1,6 +1,6 @@
 add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp clock_test.cpp
                                   node_loop_test.cpp serialized_test.cpp log_test.cpp
-                                  json_writer_test.cpp)
+                                  json_test.cpp fields_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
@@ -84,6 +84,6 @@ add_test(NAME runtime.cli_of_every_program
                  $<TARGET_FILE:aras-topic> $<TARGET_FILE:aras-road> $<TARGET_FILE:aras-road-node>
                  $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-clock> $<TARGET_FILE:bus_probe>
                  $<TARGET_FILE:lockstep_rider>
-                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-speed-alert>)
+                 $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-speed-alert> $<TARGET_FILE:aras-plan>)
 set_tests_properties(runtime.cli_of_every_program PROPERTIES TIMEOUT 120
                      ENVIRONMENT "ARAS_DOMAIN_ID=25")

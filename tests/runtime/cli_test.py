@@ -4,7 +4,7 @@ code 2 with exactly one line on stderr, "PROGRAM: ...", naming the flag or word.
 decided before a program joins the bus.
 
 usage: cli_test.py ARAS_TOPIC ARAS_ROAD ARAS_ROAD_NODE ARAS_GATEWAY ARAS_CLOCK BUS_PROBE
-                   LOCKSTEP_RIDER ARAS_CW ARAS_SPEED_ALERT
+                   LOCKSTEP_RIDER ARAS_CW ARAS_SPEED_ALERT ARAS_PLAN
 """
 
 import os
@@ -44,7 +44,7 @@ def expect_error(program, args, names):
     return lines[0]
 
 
-def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert):
+def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert, plan):
     # (program, arguments that make a valid start, a flag that takes a value, a numeric flag)
     programs = [
         ([topic], ["list"], "--wait", "--wait"),
@@ -59,6 +59,7 @@ def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert):
         ([probe], ["sub"], "--config", None),
         ([probe], ["pub"], "--rate", "--rate"),
         ([rider], [], "--x", "--y"),
+        ([plan], ["--road", "x.xodr", "--s0", "0", "--speed", "20"], "--road-id", "--speed"),
     ]
     for program, start, value_flag, number_flag in programs:
         expect_help(program, ["--help"])
@@ -84,8 +85,12 @@ def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert):
     expect_error([road], ["sample", "--xodr", "x.xodr", "--step", "1", "--lane", "0"], "--lane")
     expect_error([clock], ["--step", "20"], "--step: 20 is out of range [1e-06, 10]")
     expect_error([road_node], ["--config", "/nonexistent.yaml"], "/nonexistent.yaml")
+    expect_error([plan], ["--road", "x.xodr", "--s0", "0"], "--speed")
+    expect_error([plan], ["--road", "x.xodr", "--s0", "0", "--speed", "-3"], "--speed")
+    expect_error([plan], ["--road", "x.xodr", "--s0", "0", "--speed", "9", "--step", "2"],
+                 "--approach")
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:10])
+    main(*sys.argv[1:11])
     print("cli of every program: passed")

@@ -15,7 +15,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import Process, check, die_with_parent  # noqa: E402
 
 LOCKSTEP = {"ARAS_CLOCK": "lockstep"}
 DURATION = "13"  # simulated seconds: the rider reaches the curve at about 12 s
@@ -32,7 +32,8 @@ def run_once(clock, rider, road_node, cw, hog=False):
     hog_process = None
     if hog:
         # One core busy for the whole run, as a fuzzer or any other load would keep it.
-        hog_process = subprocess.Popen(["taskset", "-c", "0", "sh", "-c", "while :; do :; done"])
+        hog_process = subprocess.Popen(["taskset", "-c", "0", "sh", "-c", "while :; do :; done"],
+                                       preexec_fn=die_with_parent)
     nodes = start_chain(rider, road_node, cw)
     try:
         owner = Process([clock, "--step", "0.01", "--duration", DURATION,

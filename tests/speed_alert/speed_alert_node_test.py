@@ -2,7 +2,9 @@
 cannot change a decision). A rider holding 100 km/h towards a 50 km/h limit 300 m ahead hears of it
 as CAUTIONARY about 207 m before it (reaction margin plus comfortable braking to 55 km/h), then
 IMMINENT inside it; a rider at a legal 45 km/h through the same change is never warned. The feeder
-records every aras/warning sample.
+records every aras/warning sample. The same approach once more in free-running simulated time
+(node.clock: sim, the clock at 4x real time, no acknowledgements): the nodes stamp and judge in
+that time, and the clock keeps its factor.
 
 usage: speed_alert_node_test.py ARAS_SPEED_ALERT SPEED_FEEDER ARAS_CLOCK
 """
@@ -11,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import check, lockstep_run  # noqa: E402
+from process_harness import check, lockstep_run, sim_run  # noqa: E402
 
 NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
 SPEED_ALERT = 1  # ARAS_FUNCTION_SPEED_ALERT
@@ -66,9 +68,32 @@ def legal(alert, feeder, clock):
         check(w["level"] == NONE, "warned at a legal 45 km/h: %r" % w)
 
 
+def simulated_at_four_times_real_time(alert, feeder, clock):
+    duration, factor = 12.5, 4.0
+    samples, end = sim_run(clock, [
+        ("speed_feeder", [feeder, "--speed", repr(100 * KMH), "--zone-start", repr(ZONE)]),
+        ("speed_alert", [alert])], duration, factor, timeout=240)
+    check(end["wall_time"] >= 0.95 * duration / factor,
+          "%.2f s of wall time for %.1f s at %gx" % (end["wall_time"], duration, factor))
+    warnings = [s for s in samples if s["function"] == SPEED_ALERT]
+    check(len(warnings) >= 5 * duration, "%d warnings in %g simulated s" % (len(warnings), duration))
+    check(all(0.0 <= w["t"] <= duration + 0.011 for w in warnings),
+          "the feeder's clock is the simulated one")
+    first = next(w for w in warnings if w["level"] not in (NONE, UNAVAILABLE))
+    # Free-running: a sample may arrive a step or two late in simulated time (1 m at 100 km/h).
+    check(first["level"] == CAUTIONARY and 185 <= first["distance_to_event"] <= 220,
+          "first warning %r" % first)
+    inside = [w for w in warnings if w["position"] >= ZONE + 10]
+    check(inside and all(w["level"] == IMMINENT for w in inside), "IMMINENT inside the zone")
+    return end
+
+
 def main(alert, feeder, clock):
     first = too_fast(alert, feeder, clock)
     legal(alert, feeder, clock)
+    end = simulated_at_four_times_real_time(alert, feeder, clock)
+    print("simulated time at 4x: %.1f s in %.2f s of wall time" % (end["sim_time"],
+                                                                   end["wall_time"]))
     print("CAUTIONARY %.0f m (%.1f s) before the 50 km/h limit at 100 km/h; none at 45 km/h"
           % (first["distance_to_event"], first["time_to_event"]))
 

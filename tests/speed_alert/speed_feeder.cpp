@@ -12,7 +12,7 @@
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/cli.hpp"
-#include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/json.hpp"
 #include "aras/runtime/node.hpp"
 
 int main(int argc, char** argv) {
@@ -39,23 +39,19 @@ int main(int argc, char** argv) {
     const double start = node.now();  // simulated time: 0, the first step's
     auto position = [&] { return speed * (node.now() - start); };
 
-    aras::runtime::JsonWriter json;
     node.subscribe(
         aras::bus::kWarning,
         [&](const aras::msg::Warning& w) {
-          json.clear();
-          json.begin_object();
-          json.field("t", node.now());
-          json.field("position", position());
-          json.field("function", static_cast<std::int64_t>(w.function()));
-          json.field("level", static_cast<std::int64_t>(w.level()));
-          json.field("risk_index", w.risk_index());
-          json.field("distance_to_event", w.distance_to_event());
-          json.field("time_to_event", w.time_to_event());
-          json.field("recommended_accel", w.recommended_accel());
-          json.field("reason", std::string_view(w.reason()));
-          json.end_object();
-          std::printf("%s\n", json.str().c_str());
+          const aras::runtime::Json json = {{"t", node.now()},
+                                            {"position", position()},
+                                            {"function", static_cast<int>(w.function())},
+                                            {"level", static_cast<int>(w.level())},
+                                            {"risk_index", w.risk_index()},
+                                            {"distance_to_event", w.distance_to_event()},
+                                            {"time_to_event", w.time_to_event()},
+                                            {"recommended_accel", w.recommended_accel()},
+                                            {"reason", w.reason()}};
+          std::printf("%s\n", aras::runtime::dump_json(json).c_str());
           std::fflush(stdout);
         },
         aras::runtime::Node::InputRole::kOptional);

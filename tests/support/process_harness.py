@@ -1,6 +1,7 @@
 """Shared harness for the multi-process tests: start a process, read its stdout as JSON lines
 with a deadline, stop it. Standard library only (Debian's /usr/bin/python3)."""
 
+import ctypes
 import json
 import os
 import queue
@@ -15,6 +16,20 @@ def monotonic_ns():
     return time.clock_gettime_ns(time.CLOCK_MONOTONIC)
 
 
+_PR_SET_PDEATHSIG = 1
+_libc = ctypes.CDLL(None, use_errno=True)
+
+
+def die_with_parent():
+    """preexec_fn: the child is killed when the test process dies, whatever kills it (a ctest
+    timeout, an assertion before stop(), SIGKILL), so no node outlives its test on the bus.
+    Linux sends the signal when the parent *thread* ends: start children from the main thread."""
+    if _libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) != 0:
+        os._exit(127)
+    if os.getppid() == 1:  # the parent died before prctl took effect
+        os._exit(127)
+
+
 class Process:
     """A child process whose stdout lines are collected by a thread."""
 
@@ -23,7 +38,8 @@ class Process:
         merged = dict(os.environ)
         merged.update(env or {})
         self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                     stdin=subprocess.DEVNULL, env=merged, text=True)
+                                     stdin=subprocess.DEVNULL, env=merged, text=True,
+                                     preexec_fn=die_with_parent)
         self.lines = queue.Queue()
         self.stderr_lines = []
         threading.Thread(target=self._pump, args=(self.proc.stdout, self.lines.put),
@@ -78,6 +94,31 @@ class Process:
 def check(condition, message):
     if not condition:
         raise AssertionError(message)
+
+
+def sim_run(clock, participants, duration, real_time_factor, timeout=600):
+    """Runs `participants` in simulated time (node.clock: sim) under `clock` publishing steps
+    at `real_time_factor` without waiting for anyone, and returns the recorder's JSON lines and
+    the clock's end record ({"steps", "sim_time", "wall_time"})."""
+    sim = {"ARAS_CLOCK": "sim"}
+    nodes = [Process(args, env=sim, name=component) for component, args in participants]
+    try:
+        # Free-running time does not wait for late joiners: give discovery its time first.
+        time.sleep(2.0)
+        owner = Process([clock, "--step", "0.01", "--duration", repr(duration), "--no-lockstep",
+                         "--real-time-factor", repr(real_time_factor)], name="aras-clock")
+        code = owner.wait(timeout)
+        check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
+        end = owner.wait_json(lambda e: e.get("event") == "end", 5.0, "end record")
+        samples = []
+        while True:
+            line = nodes[0].next_line(0.5)
+            if line is None:
+                return samples, end
+            samples.append(json.loads(line))
+    finally:
+        for process in reversed(nodes):
+            process.stop()
 
 
 def lockstep_run(clock, participants, duration, timeout=600):

@@ -3,11 +3,13 @@
 //             [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE] [--json]
 //             [--approach D --step M] [--config FILE]
 // Plans once (or every M metres over D metres, warm-started as the node does) driving in the
-// road's +s direction in its right-hand driving lane. Bad input: one line on stderr, exit 2.
+// road's +s direction in its right-hand driving lane. Bad input: one line on stderr, exit 2
+// (runtime/cli.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,98 +21,78 @@
 #include "aras/road/map.hpp"
 #include "aras/road/options.hpp"
 #include "aras/road/road_ahead.hpp"
-#include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/cli.hpp"
 #include "aras/runtime/paths.hpp"
 #include "aras/runtime/statistics.hpp"
 
 namespace {
 
-using aras::runtime::JsonWriter;
+// Members in the order written, as the README documents them.
+using Json = nlohmann::ordered_json;
 using aras::runtime::percentile;
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 constexpr const char* kUsage =
     "usage: aras-plan --road FILE.xodr [--road-id ID] --s0 M --speed MPS [--ax MPS2] [--n M]\n"
     "                 [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE]\n"
-    "                 [--json] [--approach D --step M] [--config FILE]\n";
+    "                 [--json] [--approach D --step M] [--config FILE]";
 
 struct Arguments {
   std::string road_file;
   std::optional<std::string> road_id;
-  std::optional<double> s0, speed;
-  double ax = 0.0, n = 0.0, alpha = 0.0;
-  std::optional<double> roll, yaw_rate, approach, step;
+  double s0 = 0.0;                       // [m]
+  double speed = 0.0;                    // [m/s]
+  double ax = 0.0;                       // [m/s^2]
+  double n = 0.0;                        // [m]
+  double alpha = 0.0;                    // [rad]
+  std::optional<double> roll, yaw_rate;  // [rad], [rad/s]
+  std::optional<double> approach, step;  // [m]
   std::optional<std::string> profile;
-  std::string config = aras::runtime::config_dir() + "/cw/cw.yaml";
+  std::string config;
   bool json = false;
 };
 
-double number(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-    throw UsageError(flag + ": '" + text + "' is not a number");
-  }
-  return value;
-}
-
-Arguments parse(int argc, char** argv) {
-  Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--json") {
-      a.json = true;
-      continue;
-    }
-    if (flag == "-h" || flag == "--help") {
-      std::printf("%s", kUsage);
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw UsageError(flag + ": missing value");
-    const std::string value = argv[++i];
-    if (flag == "--road")
-      a.road_file = value;
-    else if (flag == "--road-id")
-      a.road_id = value;
-    else if (flag == "--s0")
-      a.s0 = number(flag, value);
-    else if (flag == "--speed")
-      a.speed = number(flag, value);
-    else if (flag == "--ax")
-      a.ax = number(flag, value);
-    else if (flag == "--n")
-      a.n = number(flag, value);
-    else if (flag == "--alpha")
-      a.alpha = number(flag, value);
-    else if (flag == "--roll")
-      a.roll = number(flag, value);
-    else if (flag == "--yaw-rate")
-      a.yaw_rate = number(flag, value);
-    else if (flag == "--profile")
-      a.profile = value;
-    else if (flag == "--approach")
-      a.approach = number(flag, value);
-    else if (flag == "--step")
-      a.step = number(flag, value);
-    else if (flag == "--config")
-      a.config = value;
-    else
-      throw UsageError("unknown option " + flag);
-  }
-  if (a.road_file.empty()) throw UsageError("--road FILE.xodr is required");
-  if (!a.s0) throw UsageError("--s0 is required");
-  if (!a.speed) throw UsageError("--speed is required");
-  if (*a.speed <= 0.0)
-    throw UsageError("--speed: must be positive, got " + std::to_string(*a.speed));
-  if (a.approach.has_value() != a.step.has_value()) {
-    throw UsageError("--approach and --step go together");
-  }
-  if (a.approach && *a.approach <= 0.0) throw UsageError("--approach: must be positive");
-  if (a.step && *a.step <= 0.0) throw UsageError("--step: must be positive");
-  return a;
+std::unique_ptr<CLI::App> command_line(Arguments& a) {
+  using aras::runtime::any_number;
+  using aras::runtime::positive;
+  auto app = aras::runtime::make_cli("aras-plan", kUsage);
+  app->add_option("--road", a.road_file, "OpenDRIVE file")->type_name("FILE.xodr")->required();
+  app->add_option("--road-id", a.road_id, "road of the file (default: its first)")->type_name("ID");
+  app->add_option("--s0", a.s0, "start along the road [m]")
+      ->type_name("M")
+      ->check(any_number())
+      ->required();
+  app->add_option("--speed", a.speed, "initial speed [m/s]")
+      ->type_name("MPS")
+      ->check(positive())
+      ->required();
+  app->add_option("--ax", a.ax, "initial longitudinal acceleration [m/s^2]")
+      ->type_name("MPS2")
+      ->check(any_number());
+  app->add_option("--n", a.n, "initial lateral offset from the lane centre [m]")
+      ->type_name("M")
+      ->check(any_number());
+  app->add_option("--alpha", a.alpha, "initial heading relative to the road [rad]")
+      ->type_name("RAD")
+      ->check(any_number());
+  app->add_option("--roll", a.roll, "initial roll angle (default: steady state) [rad]")
+      ->type_name("RAD")
+      ->check(any_number());
+  app->add_option("--yaw-rate", a.yaw_rate, "initial yaw rate (default: steady state) [rad/s]")
+      ->type_name("RADPS")
+      ->check(any_number());
+  app->add_option("--profile", a.profile, "rider profile, by name or file")->type_name("NAME|FILE");
+  app->add_flag("--json", a.json, "the plan as one JSON object");
+  CLI::Option* approach =
+      app->add_option("--approach", a.approach, "plan every --step metres over D metres [m]")
+          ->type_name("D")
+          ->check(positive());
+  CLI::Option* step = app->add_option("--step", a.step, "distance between plans [m]")
+                          ->type_name("M")
+                          ->check(positive());
+  approach->needs(step);
+  step->needs(approach);
+  aras::runtime::add_config_option(*app, a.config, "cw/cw.yaml");
+  return app;
 }
 
 aras::cw::RoadAhead to_planner(const aras::road::RoadAhead& ahead, double s, double step) {
@@ -126,94 +108,67 @@ aras::cw::RoadAhead to_planner(const aras::road::RoadAhead& ahead, double s, dou
   return road;
 }
 
-void write_array(JsonWriter& out, const char* name, const std::vector<double>& values) {
-  out.key(name);
-  out.begin_array();
-  for (const double v : values) out.value(v);
-  out.end_array();
-}
-
-void write_plan(JsonWriter& out, const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& p,
+Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& p,
                 const aras::cw::WarningDecision& w) {
   const char* status = p.status == aras::cw::PlanStatus::kOk         ? "ok"
                        : p.status == aras::cw::PlanStatus::kDegraded ? "degraded"
                                                                      : "failed";
-  out.begin_object();
-  out.field("status", status);
-  out.field("solve_ms", p.solve_time * 1e3);
-  out.field("iterations", static_cast<std::int64_t>(p.iterations));
-  out.key("profile");
-  out.begin_object();
-  out.field("name", o.rider.name);
-  out.field("ax_brake_max", o.rider.ax_brake_max);
-  out.field("ax_accel_max", o.rider.ax_accel_max);
-  out.field("ay_max", o.rider.ay_max);
-  out.field("ax_friction_max", o.friction.ax_max);
-  out.field("ay_friction_max", o.friction.ay_max);
-  out.end_object();
-  out.key("vehicle");
-  out.begin_object();
-  out.field("m", o.vehicle.m);
-  out.field("h", o.vehicle.h);
-  out.field("rho_x", o.vehicle.rho_x);
-  out.field("R", o.vehicle.R);
-  out.field("r", o.vehicle.r);
-  out.field("I_W", o.vehicle.I_W);
-  out.field("g", o.vehicle.g);
-  out.end_object();
-  out.key("warning");
-  out.begin_object();
   const char* level = w.level == aras::cw::WarningLevel::kUnavailable ? "none" : to_string(w.level);
-  out.field("level", level);
-  out.field("initial_jerk", w.initial_jerk);
-  out.field("distance_to_curve", w.distance_to_curve);
-  out.field("time_to_curve", w.time_to_curve);
-  out.field("recommended_accel", w.recommended_accel);
-  out.field("risk_index", w.risk_index);
-  out.end_object();
-  out.key("preview");
-  out.begin_object();
-  write_array(out, "s", p.s);
-  write_array(out, "t", p.t);
-  write_array(out, "u", p.u);
-  write_array(out, "ax", p.a_x);
-  write_array(out, "jx", p.j_x);
-  write_array(out, "omega_psi", p.omega_psi);
-  write_array(out, "a_psi", p.a_psi);
-  write_array(out, "j_psi", p.j_psi);
-  write_array(out, "phi", p.phi);
-  write_array(out, "omega_phi", p.omega_phi);
-  write_array(out, "n", p.n);
-  write_array(out, "alpha", p.alpha);
-  write_array(out, "kappa", p.kappa);
-  write_array(out, "b_left", p.b_left);
-  write_array(out, "b_right", p.b_right);
-  out.end_object();
-  out.end_object();
+  Json out;
+  out["status"] = status;
+  out["solve_ms"] = p.solve_time * 1e3;
+  out["iterations"] = p.iterations;
+  out["profile"] = {{"name", o.rider.name},
+                    {"ax_brake_max", o.rider.ax_brake_max},
+                    {"ax_accel_max", o.rider.ax_accel_max},
+                    {"ay_max", o.rider.ay_max},
+                    {"ax_friction_max", o.friction.ax_max},
+                    {"ay_friction_max", o.friction.ay_max}};
+  out["vehicle"] = {{"m", o.vehicle.m}, {"h", o.vehicle.h}, {"rho_x", o.vehicle.rho_x},
+                    {"R", o.vehicle.R}, {"r", o.vehicle.r}, {"I_W", o.vehicle.I_W},
+                    {"g", o.vehicle.g}};
+  out["warning"] = {{"level", level},
+                    {"initial_jerk", w.initial_jerk},
+                    {"distance_to_curve", w.distance_to_curve},
+                    {"time_to_curve", w.time_to_curve},
+                    {"recommended_accel", w.recommended_accel},
+                    {"risk_index", w.risk_index}};
+  out["preview"] = {{"s", p.s},
+                    {"t", p.t},
+                    {"u", p.u},
+                    {"ax", p.a_x},
+                    {"jx", p.j_x},
+                    {"omega_psi", p.omega_psi},
+                    {"a_psi", p.a_psi},
+                    {"j_psi", p.j_psi},
+                    {"phi", p.phi},
+                    {"omega_phi", p.omega_phi},
+                    {"n", p.n},
+                    {"alpha", p.alpha},
+                    {"kappa", p.kappa},
+                    {"b_left", p.b_left},
+                    {"b_right", p.b_right}};
+  return out;
 }
 
-void write_stats(JsonWriter& out, const char* name, const std::vector<double>& values) {
-  out.key(name);
-  out.begin_object();
-  out.field("median", percentile(values, 0.5));
-  out.field("p99", percentile(values, 0.99));
-  out.field("max", percentile(values, 1.0));
-  out.end_object();
+Json stats(const std::vector<double>& values) {
+  return {{"median", percentile(values, 0.5)},
+          {"p99", percentile(values, 0.99)},
+          {"max", percentile(values, 1.0)}};
 }
 
-int run(int argc, char** argv) {
-  const Arguments args = parse(argc, argv);
+int run(const Arguments& args) {
   const aras::road::Map map = aras::road::load_opendrive(args.road_file);
   const aras::road::Road& road =
       args.road_id ? *[&] {
         const auto* found = map.find_road(*args.road_id);
-        if (found == nullptr) throw UsageError("--road-id: no road '" + *args.road_id + "' in " + args.road_file);
+        if (found == nullptr) throw aras::runtime::UserError("--road-id: no road '" + *args.road_id + "' in " + args.road_file);
         return found;
       }()
                    : map.roads.front();
-  if (*args.s0 < 0.0 || *args.s0 > road.length) {
-    throw UsageError("--s0: " + std::to_string(*args.s0) + " is off road " + road.id + " (0.." +
-                     std::to_string(road.length) + ")");
+  if (args.s0 < 0.0 || args.s0 > road.length) {
+    throw aras::runtime::UserError("--s0: " + std::to_string(args.s0) + " is off road " + road.id +
+                                   " (0.." + std::to_string(road.length) + ")");
   }
 
   const auto config = aras::runtime::ConfigNode::load_file(args.config);
@@ -224,8 +179,8 @@ int run(int argc, char** argv) {
   if (args.profile) options.rider = aras::cw::load_rider_profile(*args.profile, dir + "profiles");
   if (options.rider.ax_brake_max > options.friction.ax_max ||
       options.rider.ay_max > options.friction.ay_max) {
-    throw UsageError("--profile: the envelope of '" + options.rider.name +
-                     "' exceeds the friction limits");
+    throw aras::runtime::UserError("--profile: the envelope of '" + options.rider.name +
+                                   "' exceeds the friction limits");
   }
 
   // The road ahead as the road node samples it, curves included: its section of the road's file.
@@ -237,7 +192,7 @@ int run(int argc, char** argv) {
                                    options.friction);
   aras::cw::CurveWarning warning(options.warning);
 
-  const aras::road::LanePosition start{&road, aras::road::default_lane(road, *args.s0), *args.s0};
+  const aras::road::LanePosition start{&road, aras::road::default_lane(road, args.s0), args.s0};
   const double approach = args.approach.value_or(0.0);
   const double step = args.step.value_or(1.0);
   // Plan starts along the driven lane, every `step` metres of its centre line.
@@ -251,21 +206,21 @@ int run(int argc, char** argv) {
 
   std::vector<double> solve_ms, iterations;
   double time = 0.0;
-  double previous_speed = *args.speed;
+  double previous_speed = args.speed;
   for (std::size_t k = 0; k < plans; ++k) {
     const aras::road::LanePosition here =
         args.approach ? aras::road::LanePosition{path[k].road, path[k].lane, path[k].s} : start;
     const double travelled = args.approach ? path[k].distance : 0.0;
     const double horizon =
-        std::max(options.planner.min_horizon, options.planner.horizon_time * *args.speed) + 50.0;
+        std::max(options.planner.min_horizon, options.planner.horizon_time * args.speed) + 50.0;
     aras::road::RoadAheadOptions ahead_options = road_options;
     ahead_options.length = horizon;
     const aras::road::RoadAhead ahead = aras::road::road_ahead(map, here, ahead_options);
     const aras::cw::RoadAhead planner_road =
-        to_planner(ahead, *args.s0 + travelled, ahead_options.step);
+        to_planner(ahead, args.s0 + travelled, ahead_options.step);
 
     aras::cw::VehicleState state;
-    state.speed = std::sqrt(std::max(*args.speed * *args.speed + 2.0 * args.ax * travelled, 0.25));
+    state.speed = std::sqrt(std::max(args.speed * args.speed + 2.0 * args.ax * travelled, 0.25));
     state.accel_x = args.ax;
     state.offset = args.n;
     state.heading = args.alpha;
@@ -284,9 +239,7 @@ int run(int argc, char** argv) {
     solve_ms.push_back(plan.solve_time * 1e3);
     iterations.push_back(plan.iterations);
     if (args.json) {
-      JsonWriter out;
-      write_plan(out, options, plan, decision);
-      std::printf("%s\n", out.str().c_str());
+      std::printf("%s\n", write_plan(options, plan, decision).dump().c_str());
     } else {
       const auto lowest =
           plan.size() ? std::min_element(plan.u.begin(), plan.u.end()) - plan.u.begin() : 0;
@@ -299,7 +252,7 @@ int run(int argc, char** argv) {
         std::snprintf(to_curve, sizeof to_curve, "%7.1fm", decision.distance_to_curve);
       }
       std::printf("%8.1f %8.2f %s %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)\n",
-                  *args.s0 + travelled, state.speed, to_curve,
+                  args.s0 + travelled, state.speed, to_curve,
                   plan.size() ? plan.u[static_cast<std::size_t>(lowest)] : 0.0,
                   plan.size() ? plan.s[static_cast<std::size_t>(lowest)] : 0.0,
                   decision.initial_jerk, to_string(decision.level),
@@ -309,16 +262,10 @@ int run(int argc, char** argv) {
   }
   if (args.approach) {
     if (args.json) {
-      JsonWriter out;
-      out.begin_object();
-      out.key("summary");
-      out.begin_object();
-      out.field("count", static_cast<std::uint64_t>(plans));
-      write_stats(out, "solve_ms", solve_ms);
-      write_stats(out, "iterations", iterations);
-      out.end_object();
-      out.end_object();
-      std::printf("%s\n", out.str().c_str());
+      const Json summary = {
+          {"summary",
+           {{"count", plans}, {"solve_ms", stats(solve_ms)}, {"iterations", stats(iterations)}}}};
+      std::printf("%s\n", summary.dump().c_str());
     } else {
       std::printf(
           "%zu plans: solve median %.1f ms, p99 %.1f ms, max %.1f ms; iterations median %.0f, max "
@@ -333,16 +280,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "aras-plan: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const aras::road::MapError& e) {
-    std::fprintf(stderr, "aras-plan: %s\n", e.what());
-    return 2;
-  } catch (const aras::runtime::ConfigError& e) {
-    std::fprintf(stderr, "aras-plan: %s\n", e.what());
-    return 2;
-  }
+  Arguments args;
+  const auto app = command_line(args);
+  return aras::runtime::run_cli(*app, argc, argv, [&] { return run(args); });
 }

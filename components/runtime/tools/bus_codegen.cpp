@@ -1,8 +1,8 @@
 // aras-bus-codegen: idl/bus.yaml -> the typed topic header, the topics' Fast DDS QoS profiles and
 // the README's bus table. Runs at build time; a bad table is a one-line "file: key: problem" error
 // and exit code 2, so the build stops there instead of producing a bus that disagrees with itself.
-//   aras-bus-codegen BUS_YAML IDL_DIR OUT_HEADER OUT_INSTANCES_HEADER OUT_TYPES_SOURCE OUT_XML
-//                    OUT_MARKDOWN
+//   aras-bus-codegen BUS_YAML IDL_DIR OUT_HEADER OUT_INSTANCES_HEADER OUT_FIELDS_HEADER
+//                    OUT_TYPES_SOURCE OUT_XML OUT_MARKDOWN
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -118,6 +118,91 @@ std::vector<std::string> enumerators(const std::string& idl, const std::string& 
   return out;
 }
 
+// A scalar member of an IDL struct (runtime::FieldInfo).
+struct Member {
+  std::string name, idl_type, cpp_type, kind;  // kind: kReal, kInteger, kBoolean, kEnumeration
+  std::string minimum, maximum;                // C++ expressions
+  std::vector<std::string> enumerators;
+};
+
+// `name`'s enumerators in `file` or in a file it includes, in order; empty when it is no enum.
+std::vector<std::string> find_enum(const std::string& idl_dir, const std::string& file,
+                                   const std::string& name, std::set<std::string>& seen) {
+  if (!seen.insert(file).second) return {};
+  const std::string text = read_file(idl_dir + "/" + file);
+  std::vector<std::string> found = enumerators(text, name);
+  if (!found.empty()) {
+    if (text.find("@value") != std::string::npos)
+      throw TableError(file +
+                       ": @value enumerators are not supported (an enum's value is its index)");
+    return found;
+  }
+  const std::regex include("#include\\s+\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), include);
+       it != std::sregex_iterator(); ++it) {
+    found = find_enum(idl_dir, (*it)[1].str(), name, seen);
+    if (!found.empty()) return found;
+  }
+  return {};
+}
+
+// Numbers, booleans and enums of `type`: what configuration can map field by field. Strings,
+// sequences, arrays and nested structs (the Header) are left out.
+std::vector<Member> scalar_members(const std::string& idl_dir, const std::string& file,
+                                   const std::string& type) {
+  const std::string idl = read_file(idl_dir + "/" + file);
+  std::smatch body;
+  if (!std::regex_search(idl, body, std::regex("\\bstruct\\s+" + type + "\\s*\\{([^}]*)\\}")))
+    throw TableError(file + ": no struct " + type);
+  const std::string text = std::regex_replace(body[1].str(), std::regex("//[^\\n]*"), "");
+  struct Scalar {
+    const char* cpp;
+    const char* kind;
+    const char* minimum;
+    const char* maximum;
+  };
+  const std::map<std::string, Scalar> scalars = {
+      {"double", {"double", "kReal", "-fields_detail::kInf", "fields_detail::kInf"}},
+      {"float", {"float", "kReal", "-fields_detail::kInf", "fields_detail::kInf"}},
+      {"boolean", {"bool", "kBoolean", "0.0", "1.0"}},
+      {"octet", {"std::uint8_t", "kInteger", "0.0", "255.0"}},
+      {"short", {"std::int16_t", "kInteger", "-32768.0", "32767.0"}},
+      {"unsigned short", {"std::uint16_t", "kInteger", "0.0", "65535.0"}},
+      {"long", {"std::int32_t", "kInteger", "-2147483648.0", "2147483647.0"}},
+      {"unsigned long", {"std::uint32_t", "kInteger", "0.0", "4294967295.0"}},
+      // Beyond 2^53 a double no longer holds every integer: the range stops there.
+      {"long long", {"std::int64_t", "kInteger", "-9007199254740992.0", "9007199254740992.0"}},
+      {"unsigned long long", {"std::uint64_t", "kInteger", "0.0", "9007199254740992.0"}},
+  };
+  const std::regex member(
+      "(?:@key\\s+)?((?:unsigned\\s+)?long\\s+long|(?:unsigned\\s+)?long|(?:unsigned\\s+)?short|"
+      "sequence\\s*<[^;]*>|[A-Za-z_]\\w*)\\s+([A-Za-z_]\\w*)\\s*(\\[[^\\]]*\\])?\\s*;");
+  std::vector<Member> out;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), member);
+       it != std::sregex_iterator(); ++it) {
+    if ((*it)[3].matched) continue;  // an array
+    Member m;
+    m.idl_type = std::regex_replace((*it)[1].str(), std::regex("\\s+"), " ");
+    m.name = (*it)[2].str();
+    if (const auto scalar = scalars.find(m.idl_type); scalar != scalars.end()) {
+      m.cpp_type = scalar->second.cpp;
+      m.kind = scalar->second.kind;
+      m.minimum = scalar->second.minimum;
+      m.maximum = scalar->second.maximum;
+    } else {
+      std::set<std::string> seen;
+      m.enumerators = find_enum(idl_dir, file, m.idl_type, seen);
+      if (m.enumerators.empty()) continue;  // a struct, string or sequence
+      m.cpp_type = "msg::" + m.idl_type;
+      m.kind = "kEnumeration";
+      m.minimum = "0.0";
+      m.maximum = std::to_string(m.enumerators.size() - 1) + ".0";
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 Table load_table(const std::string& file, const std::string& idl_dir) {
   YAML::Node root;
   try {
@@ -224,23 +309,54 @@ std::string qos_enum(const std::string& name) {
   return "kHealth";
 }
 
-std::string header(const Table& table) {
+// The FieldInfo initializer of a member.
+std::string field_info(const Member& m) {
+  const std::string enums = m.enumerators.empty() ? "nullptr, 0"
+                                                  : "k" + m.idl_type + "Enumerators, " +
+                                                        std::to_string(m.enumerators.size());
+  return "{\"" + m.name + "\", \"" + m.idl_type + "\", runtime::FieldKind::" + m.kind + ", " +
+         m.minimum + ", " + m.maximum + ", " + enums + "}";
+}
+
+std::string header(const Table& table, const std::string& idl_dir) {
   std::ostringstream out;
   out << "// Generated by aras-bus-codegen from idl/bus.yaml: edit that file, not this one.\n"
-         "#pragma once\n\n#include <array>\n\n#include \"aras/runtime/bus.hpp\"\n\n"
+         "#pragma once\n\n#include <array>\n#include <limits>\n\n"
+         "#include \"aras/runtime/bus.hpp\"\n\n"
          "namespace aras::msg {\n";
   std::set<std::string> declared;
   for (const auto& t : table.topics) {
     if (declared.insert(t.type).second) out << "class " << t.type << "PubSubType;\n";
   }
   out << "}  // namespace aras::msg\n\nnamespace aras::bus {\n\n"
+         "namespace fields_detail {\n"
+         "inline constexpr double kInf = std::numeric_limits<double>::infinity();\n";
+  // Per type its scalar members (runtime::FieldInfo), in IDL order; the enumerators once.
+  std::set<std::string> enums, types;
+  for (const auto& t : table.topics) {
+    if (!types.insert(t.type).second) continue;
+    const std::vector<Member> members = scalar_members(idl_dir, t.idl, t.type);
+    for (const Member& m : members) {
+      if (m.enumerators.empty() || !enums.insert(m.idl_type).second) continue;
+      out << "inline constexpr std::string_view k" << m.idl_type << "Enumerators[] = {";
+      for (std::size_t i = 0; i < m.enumerators.size(); ++i)
+        out << (i ? ", " : "") << "\"" << m.enumerators[i] << "\"";
+      out << "};\n";
+    }
+    out << "inline constexpr std::array<runtime::FieldInfo, " << members.size() << "> k" << t.type
+        << "Fields{{\n";
+    for (const Member& m : members) out << "    " << field_info(m) << ",\n";
+    out << "}};\n";
+  }
+  out << "}  // namespace fields_detail\n\n"
       << "inline constexpr std::array<runtime::TopicInfo, " << table.topics.size()
       << "> kTopics{{\n";
   for (const auto& t : table.topics) {
     out << "    {\"" << t.topic << "\", \"aras::msg::" << t.type << "\", \"" << t.idl << "\", \""
         << t.key << "\", \"" << t.producer << "\", " << Reader::format(t.rate)
         << ", runtime::QosClass::" << qos_enum(t.qos) << ", " << Reader::format(t.deadline)
-        << "},\n";
+        << ", fields_detail::k" << t.type << "Fields.data(), fields_detail::k" << t.type
+        << "Fields.size()},\n";
   }
   out << "}};\n\n";
   for (std::size_t i = 0; i < table.topics.size(); ++i) {
@@ -283,6 +399,55 @@ std::string instances(const Table& table) {
     out << "  }\n  return std::to_string(static_cast<long long>(sample." << t.key << "()));\n}\n";
   }
   out << "\n}  // namespace aras::bus\n";
+  return out.str();
+}
+
+// aras/bus/fields.hpp: per bus type the accessors of its scalar members, in the order of its
+// TopicInfo::fields, and with_topic(), which hands a topic known by name to generic code as its
+// typed constant. Needs the generated types, so it is a header of its own for the DDS side.
+std::string fields(const Table& table, const std::string& idl_dir) {
+  std::ostringstream out;
+  out << "// Generated by aras-bus-codegen from idl/bus.yaml and idl/: edit those, not this.\n"
+         "#pragma once\n\n#include <array>\n#include <cstdint>\n#include <string_view>\n\n"
+         "#include \"aras/runtime/bus.hpp\"\n#include \"aras/runtime/fields.hpp\"\n";
+  std::set<std::string> files;
+  for (const auto& t : table.topics) {
+    const std::string file = t.idl.substr(0, t.idl.find('.'));
+    if (files.insert(file).second) out << "#include \"aras/msg/" << file << "PubSubTypes.h\"\n";
+  }
+  out << "\nnamespace aras::bus {\n\n"
+         "// Defined for every type of the bus: kAll[i] reads and writes the member described by\n"
+         "// TopicInfo::fields[i] of its topics.\n"
+         "template <class Sample>\nstruct Fields;\n";
+  std::set<std::string> types;
+  for (const auto& t : table.topics) {
+    if (!types.insert(t.type).second) continue;
+    const std::vector<Member> members = scalar_members(idl_dir, t.idl, t.type);
+    const std::string sample = "msg::" + t.type;
+    out << "\ntemplate <>\nstruct Fields<" << sample << "> {\n"
+        << "  static inline const std::array<runtime::FieldAccess<" << sample << ">, "
+        << members.size() << "> kAll{{\n";
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      const Member& m = members[i];
+      const std::string value = m.kind == "kBoolean" ? "v != 0.0"
+                                : m.kind == "kEnumeration"
+                                    ? "static_cast<" + m.cpp_type + ">(static_cast<int>(v))"
+                                    : "static_cast<" + m.cpp_type + ">(v)";
+      out << "      {&fields_detail::k" << t.type << "Fields[" << i << "],\n"
+          << "       [](" << sample << "& s, double v) { s." << m.name << "(" << value << "); },\n"
+          << "       [](const " << sample << "& s) { return static_cast<double>(s." << m.name
+          << "()); }},\n";
+    }
+    out << "  }};\n};\n";
+  }
+  out << "\n// Calls f(constant) with the typed constant of `topic` (aras::bus::kImu ...); false "
+         "when\n// `topic` is no bus topic.\ntemplate <class F>\nbool with_topic(std::string_view "
+         "topic, F&& f) {\n";
+  for (const auto& t : table.topics) {
+    out << "  if (topic == " << t.constant << ".name()) {\n    f(" << t.constant
+        << ");\n    return true;\n  }\n";
+  }
+  out << "  return false;\n}\n\n}  // namespace aras::bus\n";
   return out.str();
 }
 
@@ -396,19 +561,20 @@ void write_if_changed(const std::string& path, const std::string& content) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 8) {
+  if (argc != 9) {
     std::fprintf(stderr,
                  "usage: aras-bus-codegen BUS_YAML IDL_DIR OUT_HEADER OUT_INSTANCES_HEADER "
-                 "OUT_TYPES_SOURCE OUT_XML OUT_MARKDOWN\n");
+                 "OUT_FIELDS_HEADER OUT_TYPES_SOURCE OUT_XML OUT_MARKDOWN\n");
     return 2;
   }
   try {
     const Table table = load_table(argv[1], argv[2]);
-    write_if_changed(argv[3], header(table));
+    write_if_changed(argv[3], header(table, argv[2]));
     write_if_changed(argv[4], instances(table));
-    write_if_changed(argv[5], types(table, argv[2]));
-    write_if_changed(argv[6], profiles(table));
-    write_if_changed(argv[7], markdown(table));
+    write_if_changed(argv[5], fields(table, argv[2]));
+    write_if_changed(argv[6], types(table, argv[2]));
+    write_if_changed(argv[7], profiles(table));
+    write_if_changed(argv[8], markdown(table));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "aras-bus-codegen: %s\n", e.what());
     return 2;

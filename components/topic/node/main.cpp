@@ -3,9 +3,6 @@
 //   aras-topic echo TOPIC [--count N] [--json] [--timeout S]
 //   aras-topic hz TOPIC [--window N] [--duration S] [--json]
 // Common options: --dds-profiles FILE, --domain ID (default: $ARAS_DDS_PROFILES, $ARAS_DOMAIN_ID).
-#include <fastrtps/types/DynamicDataFactory.h>
-#include <fastrtps/types/DynamicPubSubType.h>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -26,16 +23,16 @@
 #include "aras/runtime/bus.hpp"
 #include "aras/runtime/cli.hpp"
 #include "aras/runtime/clock.hpp"
-#include "aras/runtime/json_writer.hpp"
+#include "aras/runtime/json.hpp"
 #include "aras/runtime/node.hpp"
+#include "aras/runtime/sample_json.hpp"
+#include "aras/runtime/serialized.hpp"
 #include "aras/topic/rate_meter.hpp"
-#include "dynamic_json.hpp"
 
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-namespace types = eprosima::fastrtps::types;
-using aras::runtime::JsonWriter;
+using aras::runtime::Json;
 using aras::runtime::monotonic_ns;
 
 std::atomic<bool> g_stop{false};
@@ -182,29 +179,23 @@ int run_list(const Arguments& args) {
   }
   if (args.json) {
     for (const auto& topic : aras::bus::kTopics) {
-      JsonWriter out;
       const auto [writers, readers] = counts(std::string(topic.name));
-      out.begin_object();
-      out.field("topic", topic.name);
-      out.field("type", topic.type_name);
-      out.field("producer", topic.producer);
-      out.field("rate_hz", topic.rate_hz);
-      out.field("qos", aras::runtime::to_string(topic.qos));
-      out.field("writers", static_cast<std::uint64_t>(writers));
-      out.field("readers", static_cast<std::uint64_t>(readers));
-      out.end_object();
-      std::cout << out.str() << "\n";
+      const Json out = {{"topic", topic.name},
+                        {"type", topic.type_name},
+                        {"producer", topic.producer},
+                        {"rate_hz", topic.rate_hz},
+                        {"qos", aras::runtime::to_string(topic.qos)},
+                        {"writers", writers},
+                        {"readers", readers}};
+      std::cout << aras::runtime::dump_json(out) << "\n";
     }
     for (const auto& topic : extra) {
-      JsonWriter out;
       const auto [writers, readers] = counts(topic);
-      out.begin_object();
-      out.field("topic", topic);
-      out.field("type", seen.at(topic).type_name);
-      out.field("writers", static_cast<std::uint64_t>(writers));
-      out.field("readers", static_cast<std::uint64_t>(readers));
-      out.end_object();
-      std::cout << out.str() << "\n";
+      const Json out = {{"topic", topic},
+                        {"type", seen.at(topic).type_name},
+                        {"writers", writers},
+                        {"readers", readers}};
+      std::cout << aras::runtime::dump_json(out) << "\n";
     }
     return 0;
   }
@@ -225,15 +216,14 @@ int run_list(const Arguments& args) {
   return 0;
 }
 
-// A reader of one bus topic with its own QoS profile and the IDL type obtained by introspection.
-class DynamicReader {
+// A reader of one bus topic with its own QoS profile, delivering serialized samples: it decodes
+// nothing it is not asked to print (hz counts, echo decodes through SampleJson).
+class TopicReader {
  public:
-  explicit DynamicReader(const Arguments& args) {
-    const auto* info = aras::runtime::find_bus_topic(args.topic);
-    type_ = aras::topic::dynamic_type_of(std::string(info->type_name));
-    if (!type_) throw std::runtime_error("no type information for " + std::string(info->type_name));
-    participant_ = aras::runtime::create_participant(participant_options(args));
-    dds::TypeSupport support(new types::DynamicPubSubType(type_));
+  explicit TopicReader(const Arguments& args)
+      : type_(*aras::runtime::find_bus_type(args.topic)),
+        participant_(aras::runtime::create_participant(participant_options(args))) {
+    dds::TypeSupport support(new aras::runtime::SerializedPubSubType(type_));
     aras::runtime::without_type_objects(support);
     support.register_type(participant_);
     topic_ =
@@ -246,19 +236,17 @@ class DynamicReader {
     if (reader_ == nullptr) {
       throw std::runtime_error("no usable data_reader profile '" + args.topic + "'");
     }
-    data_ = types::DynamicDataFactory::get_instance()->create_data(type_);
   }
-  ~DynamicReader() {
-    types::DynamicDataFactory::get_instance()->delete_data(data_);
+  ~TopicReader() {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
 
-  // Waits up to `wait_ns` for a sample; true with data() filled when one arrived.
+  // Waits up to `wait_ns` for a sample; true with sample() filled when one arrived.
   bool next(std::uint64_t wait_ns) {
     dds::SampleInfo info;
     while (true) {
-      if (reader_->take_next_sample(data_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
         if (info.valid_data) return true;
         continue;
       }
@@ -268,24 +256,24 @@ class DynamicReader {
       wait_ns = 0;
     }
   }
-  types::DynamicData& data() { return *data_; }
-  const types::DynamicType_ptr& type() const { return type_; }
+  const aras::runtime::SerializedSample& sample() const { return sample_; }
 
  private:
-  types::DynamicType_ptr type_;
+  const aras::runtime::BusType& type_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Topic* topic_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   dds::DataReader* reader_ = nullptr;
   dds::DataReaderListener listener_;  // no-op: keeps Fast DDS from calling a null listener
-  types::DynamicData* data_ = nullptr;
+  aras::runtime::SerializedSample sample_;
 };
 
 int run_echo(const Arguments& args) {
-  DynamicReader reader(args);
+  TopicReader reader(args);
+  aras::runtime::SampleJson decoder(args.topic);
   const std::uint64_t start = monotonic_ns();
   std::uint64_t printed = 0;
-  JsonWriter out(!args.json);
+  Json out;
   while (!g_stop.load()) {
     if (args.timeout && monotonic_ns() - start > static_cast<std::uint64_t>(*args.timeout * 1e9)) {
       std::fprintf(stderr, "aras-topic: %s: %llu of %llu samples within %.1f s\n",
@@ -294,16 +282,16 @@ int run_echo(const Arguments& args) {
       return 1;
     }
     if (!reader.next(100'000'000)) continue;
-    out.clear();
-    aras::topic::write_json(out, reader.data(), reader.type());
-    std::cout << out.str() << (args.json ? "\n" : "\n---\n") << std::flush;
+    if (!decoder.decode(reader.sample().payload, out)) continue;
+    std::cout << aras::runtime::dump_json(out, args.json ? -1 : 2) << (args.json ? "\n" : "\n---\n")
+              << std::flush;
     if (args.count && ++printed >= *args.count) break;
   }
   return 0;
 }
 
 int run_hz(const Arguments& args) {
-  DynamicReader reader(args);
+  TopicReader reader(args);
   aras::topic::RateMeter meter(args.window);
   const std::uint64_t start = monotonic_ns();
   std::uint64_t next_report = start + 1'000'000'000ULL;
@@ -318,17 +306,14 @@ int run_hz(const Arguments& args) {
     next_report += 1'000'000'000ULL;
     const auto stats = meter.stats();
     if (args.json) {
-      JsonWriter out;
-      out.begin_object();
-      out.field("topic", args.topic);
-      out.field("rate_hz", stats.rate);
-      out.field("min_period", stats.min_period);
-      out.field("max_period", stats.max_period);
-      out.field("std_period", stats.std_period);
-      out.field("window", static_cast<std::uint64_t>(stats.intervals));
-      out.field("samples", meter.samples());
-      out.end_object();
-      std::cout << out.str() << "\n" << std::flush;
+      const Json out = {{"topic", args.topic},
+                        {"rate_hz", stats.rate},
+                        {"min_period", stats.min_period},
+                        {"max_period", stats.max_period},
+                        {"std_period", stats.std_period},
+                        {"window", stats.intervals},
+                        {"samples", meter.samples()}};
+      std::cout << aras::runtime::dump_json(out) << "\n" << std::flush;
     } else if (stats.intervals == 0) {
       std::printf("%s: no new samples\n", args.topic.c_str());
     } else {

@@ -3,7 +3,10 @@
 // constant per topic, aras::bus::kImu ...). No DDS header: cores and tools may use it.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
+
+#include "aras/runtime/fields.hpp"
 
 namespace aras::runtime {
 
@@ -22,6 +25,10 @@ struct TopicInfo {
   double rate_hz;              // nominal publication rate, 0 = not periodic [Hz]
   QosClass qos;
   double deadline;  // reader and writer deadline, 0 = none [s]
+  // The type's numbers, booleans and enums by IDL name (generated from idl/): what configuration
+  // such as the gateway's DBC mapping can fill or read; aras/bus/fields.hpp accesses them.
+  const FieldInfo* fields;
+  std::size_t field_count;  // [-]
 };
 
 // A bus topic bound to the fastddsgen PubSubType of its IDL struct: Node::advertise(topic) and
@@ -29,6 +36,7 @@ struct TopicInfo {
 // another type.
 template <class PubSubType>
 struct Topic {
+  using DataType = PubSubType;  // its sample type is DataType::type
   const TopicInfo* info;
   constexpr std::string_view name() const { return info->name; }
 };

@@ -1,0 +1,104 @@
+// The gateway's work between the CAN bus and its node, without DDS: a receive thread that records
+// every frame, checks it (frame_check.hpp), assembles topic samples (mapping.hpp) and queues them
+// for the node; the transmission of topic samples as E2E-protected frames; and what the
+// gateway's health must say about both. The node only converts samples to and from IDL types.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "aras/gateway/can_bus.hpp"
+#include "aras/gateway/dbc.hpp"
+#include "aras/gateway/e2e.hpp"
+#include "aras/gateway/mapping.hpp"
+
+namespace aras::gateway {
+
+struct GatewayOptions {
+  // Samples the receive thread holds until the node takes them [-]; a sample that finds the
+  // queue full is a counted drop ("receive queue full"). 256 is over 0.5 s of the vehicle's
+  // sensor traffic at the node's 2 ms pace.
+  std::size_t queue_capacity = 256;
+};
+
+// Reasons counted per window: what went wrong in the last complete one, as
+// "IMU_Rates: bad CRC x3; unknown identifier x1".
+class ReasonCounter {
+ public:
+  explicit ReasonCounter(double window) : window_(window) {}
+  void count(const std::string& reason);
+  // The reasons of the last complete window before `now` (empty: none).
+  const std::string& recent(double now);
+  std::uint64_t total() const { return total_; }
+
+ private:
+  double window_;                                 // [s]
+  double window_start_ = -1.0;                    // [s], < 0 before the first call
+  std::map<std::string, std::uint64_t> current_;  // this window's counts
+  std::string recent_;
+  std::uint64_t total_ = 0;
+};
+
+class Gateway {
+ public:
+  // `bus`, `dbc` and `mapping` outlive the gateway; `record` (may be null) gets every frame
+  // received as a candump line.
+  Gateway(const Dbc& dbc, const GatewayMapping& mapping, CanBus& bus, std::ostream* record,
+          const GatewayOptions& options = {});
+  ~Gateway();
+  Gateway(const Gateway&) = delete;
+  Gateway& operator=(const Gateway&) = delete;
+
+  // Starts the receive thread: frames from the bus into on_frame() at monotonic time.
+  void start();
+  // One frame as the receive thread handles it (tests call it directly): recorded, checked,
+  // assembled, and the samples it completes queued, or counted as a drop with its reason.
+  void on_frame(const CanFrame& frame, double now);
+  // The samples queued since the last call, oldest first, in `out` (its storage is reused).
+  void take_samples(std::vector<TopicSample>& out);
+  // Encodes values[i] for mapping.signals[i], protects and sends the frame; false (counted and
+  // reported in health) when a value cannot be encoded or the bus refuses the frame.
+  bool transmit(const TransmitMapping& mapping, const std::vector<double>& values);
+
+  std::uint64_t drops() const;          // frames and samples not passed on, since start [-]
+  std::uint64_t send_failures() const;  // [-]
+  // Empty when all is well; else why the gateway is DEGRADED at `now` [s, monotonic]: the
+  // messages overdue, the drops and failed sends of the last second, a replay that finished.
+  std::string health(double now);
+
+ private:
+  void receive_loop();
+  void queue(const TopicSample& sample);
+
+  const Dbc& dbc_;
+  const GatewayMapping& mapping_;
+  CanBus& bus_;
+  std::ostream* record_;
+  GatewayOptions options_;
+
+  // Receive thread only.
+  E2eChecker checker_;
+  std::vector<DecodedSignal> decoded_;
+  std::vector<const TopicSample*> completed_;
+
+  E2eProtector protector_;  // node thread only
+
+  mutable std::mutex mutex_;  // guards what both threads touch:
+  SensorAssembler assembler_;
+  std::vector<TopicSample> ring_;  // the queue, queue_capacity long
+  std::size_t head_ = 0, queued_ = 0;
+  ReasonCounter dropped_;
+  ReasonCounter failed_sends_;
+
+  std::atomic<bool> running_{false};
+  std::atomic<bool> input_ended_{false};
+  std::thread receiver_;
+};
+
+}  // namespace aras::gateway

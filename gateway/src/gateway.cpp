@@ -1,0 +1,132 @@
+#include "aras/gateway/gateway.hpp"
+
+#include "aras/gateway/candump.hpp"
+#include "aras/gateway/frame_check.hpp"
+#include "aras/runtime/clock.hpp"
+
+namespace aras::gateway {
+
+void ReasonCounter::count(const std::string& reason) {
+  ++current_[reason];
+  ++total_;
+}
+
+const std::string& ReasonCounter::recent(double now) {
+  if (window_start_ < 0.0) window_start_ = now;
+  if (now - window_start_ < window_) return recent_;
+  recent_.clear();
+  for (const auto& [reason, count] : current_)
+    recent_ += (recent_.empty() ? "" : "; ") + reason + " x" + std::to_string(count);
+  current_.clear();
+  window_start_ = now;
+  return recent_;
+}
+
+Gateway::Gateway(const Dbc& dbc, const GatewayMapping& mapping, CanBus& bus, std::ostream* record,
+                 const GatewayOptions& options)
+    : dbc_(dbc),
+      mapping_(mapping),
+      bus_(bus),
+      record_(record),
+      options_(options),
+      assembler_(mapping),
+      ring_(std::max<std::size_t>(options.queue_capacity, 1)),
+      dropped_(1.0),
+      failed_sends_(1.0) {}
+
+Gateway::~Gateway() {
+  running_.store(false);
+  if (receiver_.joinable()) receiver_.join();
+}
+
+void Gateway::start() {
+  running_.store(true);
+  receiver_ = std::thread([this] { receive_loop(); });
+}
+
+void Gateway::receive_loop() {
+  while (running_.load()) {
+    CanFrame frame;
+    // The timeout bounds how long stopping waits for a quiet bus.
+    if (!bus_.receive(frame, 100)) {
+      if (bus_.end_of_input()) {
+        input_ended_.store(true);
+        return;
+      }
+      continue;
+    }
+    on_frame(frame, runtime::ns_to_s(static_cast<std::int64_t>(runtime::monotonic_ns())));
+  }
+}
+
+void Gateway::on_frame(const CanFrame& frame, double now) {
+  if (record_ != nullptr) *record_ << format_candump_line(frame) << '\n';
+  const FrameCheck check = check_frame(dbc_, frame, checker_, decoded_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!check.error.empty()) {
+    dropped_.count(check.message == nullptr ? check.error
+                                            : check.message->name + ": " + check.error);
+    return;
+  }
+  // Our own transmissions, looped back by multicast, decode like any frame and feed no topic.
+  completed_.clear();
+  assembler_.on_frame(*check.message, decoded_, now, completed_);
+  for (const TopicSample* sample : completed_) {
+    if (!sample->error.empty()) {
+      dropped_.count(sample->error);
+    } else if (queued_ == ring_.size()) {
+      dropped_.count("receive queue full");
+    } else {
+      ring_[(head_ + queued_++) % ring_.size()] = *sample;
+    }
+  }
+}
+
+void Gateway::take_samples(std::vector<TopicSample>& out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  out.resize(queued_);
+  for (std::size_t i = 0; i < queued_; ++i) out[i] = ring_[(head_ + i) % ring_.size()];
+  head_ = (head_ + queued_) % ring_.size();
+  queued_ = 0;
+}
+
+bool Gateway::transmit(const TransmitMapping& mapping, const std::vector<double>& values) {
+  CanFrame frame;
+  std::string error;
+  if (encode_transmit(mapping, values, frame, error)) {
+    if (const auto e2e = e2e_signals(*mapping.message))
+      protector_.protect(*mapping.message, *e2e, frame);
+    if (bus_.send(frame)) return true;
+    error = mapping.message->name + ": " + bus_.last_error();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  failed_sends_.count(error);
+  return false;
+}
+
+std::uint64_t Gateway::drops() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_.total();
+}
+
+std::uint64_t Gateway::send_failures() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return failed_sends_.total();
+}
+
+std::string Gateway::health(double now) {
+  if (input_ended_.load()) return "CAN replay finished";
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string reason;
+  for (const std::string& name : assembler_.overdue(now))
+    reason += (reason.empty() ? "no recent frame: " : ", ") + name;
+  const auto add = [&](const char* what, const std::string& reasons) {
+    if (reasons.empty()) return;
+    reason += (reason.empty() ? "" : "; ") + std::string(what) + " in the last second: " + reasons;
+  };
+  add("dropped", dropped_.recent(now));
+  add("failed to send", failed_sends_.recent(now));
+  return reason;
+}
+
+}  // namespace aras::gateway
