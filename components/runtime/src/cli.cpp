@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aras/runtime/log.hpp"
+#include "aras/runtime/numbers.hpp"
 #include "aras/runtime/paths.hpp"
 
 namespace aras::runtime {
@@ -32,14 +33,11 @@ CLI::Validator number_validator(std::function<bool(double)> accept, const std::s
                                 const std::string& description) {
   return CLI::Validator(
       [accept = std::move(accept), complaint](const std::string& text) -> std::string {
-        char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) ||
-            end != text.c_str() + text.size()) {
-          return "'" + text + "' is not a number";
-        }
-        if (!std::isfinite(value)) return "'" + text + "' is not a finite number";
-        return accept(value) ? "" : text + " " + complaint;
+        bool infinite = false;
+        const std::optional<double> value = parse_finite_number(text, &infinite);
+        if (!value)
+          return "'" + text + (infinite ? "' is not a finite number" : "' is not a number");
+        return accept(*value) ? "" : text + " " + complaint;
       },
       description);
 }
@@ -171,16 +169,10 @@ CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
   return CLI::Validator(
       [min, max, range](const std::string& text) -> std::string {
         // Decimal only: CLI11 converts integers with base 0, which would read "010" as 8.
-        const std::size_t digits = !text.empty() && text[0] == '-' ? 1 : 0;
-        bool decimal = text.size() > digits && (text[digits] != '0' || text.size() == digits + 1);
-        for (std::size_t i = digits; decimal && i < text.size(); ++i) {
-          decimal = std::isdigit(static_cast<unsigned char>(text[i])) != 0;
-        }
-        if (!decimal) return "'" + text + "' is not an integer";
-        errno = 0;
-        const long long value = std::strtoll(text.c_str(), nullptr, 10);
-        if (errno == ERANGE || value < min || value > max)
-          return text + " is out of range " + range;
+        bool overflow = false;
+        const std::optional<std::int64_t> value = parse_decimal_integer(text, &overflow);
+        if (!value && !overflow) return "'" + text + "' is not an integer";
+        if (overflow || *value < min || *value > max) return text + " is out of range " + range;
         return "";
       },
       "in " + range);

@@ -7,6 +7,8 @@
 #include <functional>
 #include <sstream>
 
+#include "aras/runtime/numbers.hpp"
+
 namespace aras::runtime {
 namespace {
 
@@ -80,12 +82,9 @@ YAML::Node ConfigNode::required_scalar(const std::string& key) const {
 
 double ConfigNode::to_number(const YAML::Node& value, const std::string& key) const {
   const std::string& raw = value.Scalar();
-  char* end = nullptr;
-  const double parsed = std::strtod(raw.c_str(), &end);
-  if (raw.empty() || end != raw.c_str() + raw.size() || !std::isfinite(parsed)) {
-    throw ConfigError(where(key) + ": '" + raw + "' is not a finite number");
-  }
-  return parsed;
+  const std::optional<double> parsed = parse_finite_number(raw);
+  if (!parsed) throw ConfigError(where(key) + ": '" + raw + "' is not a finite number");
+  return *parsed;
 }
 
 double ConfigNode::number(const std::string& key, double min, double max) const {
@@ -105,12 +104,9 @@ double ConfigNode::number_or(const std::string& key, double fallback, double min
 std::int64_t ConfigNode::integer(const std::string& key, std::int64_t min, std::int64_t max) const {
   const YAML::Node value = required_scalar(key);
   const std::string& raw = value.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const long long parsed = std::strtoll(raw.c_str(), &end, 10);
-  if (raw.empty() || end != raw.c_str() + raw.size() || errno == ERANGE) {
-    throw ConfigError(where(key) + ": '" + raw + "' is not an integer");
-  }
+  const std::optional<std::int64_t> integer = parse_decimal_integer(raw);
+  if (!integer) throw ConfigError(where(key) + ": '" + raw + "' is not an integer");
+  const std::int64_t parsed = *integer;
   if (parsed < min || parsed > max) {
     throw ConfigError(where(key) + ": " + raw + " is out of range [" + std::to_string(min) + ", " +
                       std::to_string(max) + "]");
