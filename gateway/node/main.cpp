@@ -125,8 +125,9 @@ int node_main(const Arguments& args) {
     if (!record) throw ConfigError(args.record_file + ": cannot write the candump record");
   }
 
-  aras::runtime::Node node(node_options);
+  // Before the node: its callbacks hold the gateway, which must outlive them.
   Gateway gateway(dbc, mapping, *bus, record.is_open() ? &record : nullptr);
+  aras::runtime::Node node(node_options);
   std::map<const ReceiveMapping*, SensorWriter> writers;
   for (const ReceiveMapping& r : mapping.receive) {
     aras::bus::with_topic(r.topic->name, [&](const auto& topic) {

@@ -38,3 +38,9 @@ add_test(NAME gateway.node_between_python_can_and_dds
                  ${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc)
 set_tests_properties(gateway.node_between_python_can_and_dds PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "ARAS_DOMAIN_ID=23")
+
+# Cost per frame of the gateway core (a measurement, not a test).
+find_package(benchmark REQUIRED)
+add_executable(gateway_benchmark gateway_benchmark.cpp)
+target_link_libraries(gateway_benchmark PRIVATE aras_gateway_core benchmark::benchmark aras_warnings)
+target_compile_definitions(gateway_benchmark PRIVATE ARAS_CAN_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/can")

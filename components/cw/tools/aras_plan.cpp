@@ -113,7 +113,6 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
   const char* status = p.status == aras::cw::PlanStatus::kOk         ? "ok"
                        : p.status == aras::cw::PlanStatus::kDegraded ? "degraded"
                                                                      : "failed";
-  const char* level = w.level == aras::cw::WarningLevel::kUnavailable ? "none" : to_string(w.level);
   Json out;
   out["status"] = status;
   out["solve_ms"] = p.solve_time * 1e3;
@@ -127,7 +126,8 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
   out["vehicle"] = {{"m", o.vehicle.m}, {"h", o.vehicle.h}, {"rho_x", o.vehicle.rho_x},
                     {"R", o.vehicle.R}, {"r", o.vehicle.r}, {"I_W", o.vehicle.I_W},
                     {"g", o.vehicle.g}};
-  out["warning"] = {{"level", level},
+  // A failed plan cannot judge: "unavailable", never "none".
+  out["warning"] = {{"level", to_string(w.level)},
                     {"initial_jerk", w.initial_jerk},
                     {"distance_to_curve", w.distance_to_curve},
                     {"time_to_curve", w.time_to_curve},
