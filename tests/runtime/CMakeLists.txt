@@ -1,6 +1,6 @@
 add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp clock_test.cpp
                                   node_loop_test.cpp serialized_test.cpp log_test.cpp
-                                  json_test.cpp fields_test.cpp)
+                                  json_test.cpp fields_test.cpp sample_json_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"

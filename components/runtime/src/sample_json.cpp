@@ -108,11 +108,22 @@ Json collection_json(types::DynamicData& data, const types::DynamicType_ptr& typ
 struct SampleJson::Decoder {
   types::DynamicType_ptr type;
   std::unique_ptr<types::DynamicPubSubType> pubsub;
-  types::DynamicData* data = nullptr;
-  ~Decoder() {
-    if (data != nullptr) types::DynamicDataFactory::get_instance()->delete_data(data);
-  }
 };
+
+namespace {
+
+// A DynamicData decoded into keeps the elements of longer sequences it held before, so every
+// sample gets a new one: the sample exactly as published.
+struct FreshData {
+  explicit FreshData(const types::DynamicType_ptr& type)
+      : data(types::DynamicDataFactory::get_instance()->create_data(type)) {}
+  ~FreshData() { types::DynamicDataFactory::get_instance()->delete_data(data); }
+  FreshData(const FreshData&) = delete;
+  FreshData& operator=(const FreshData&) = delete;
+  types::DynamicData* data;
+};
+
+}  // namespace
 
 SampleJson::SampleJson(std::string_view topic) : decoder_(std::make_unique<Decoder>()) {
   const TopicInfo* info = find_bus_topic(topic);
@@ -128,7 +139,6 @@ SampleJson::SampleJson(std::string_view topic) : decoder_(std::make_unique<Decod
   }
   decoder_->type = factory->build_dynamic_type(type_name, identifier, object);
   decoder_->pubsub = std::make_unique<types::DynamicPubSubType>(decoder_->type);
-  decoder_->data = types::DynamicDataFactory::get_instance()->create_data(decoder_->type);
 }
 
 SampleJson::~SampleJson() = default;
@@ -138,12 +148,13 @@ bool SampleJson::decode(const std::vector<std::uint8_t>& payload, Json& out) {
       static_cast<std::uint32_t>(payload.size()));
   std::memcpy(serialized.data, payload.data(), payload.size());
   serialized.length = static_cast<std::uint32_t>(payload.size());
+  const FreshData sample(decoder_->type);
   try {
-    if (!decoder_->pubsub->deserialize(&serialized, decoder_->data)) return false;
+    if (!decoder_->pubsub->deserialize(&serialized, sample.data)) return false;
   } catch (const std::exception&) {  // fastcdr: a length or value the type cannot hold
     return false;
   }
-  out = struct_json(*decoder_->data, decoder_->type);
+  out = struct_json(*sample.data, decoder_->type);
   return true;
 }
 
