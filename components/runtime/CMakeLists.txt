@@ -23,7 +23,7 @@ install(FILES ${ARAS_TOPIC_PROFILES} DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR
 # component cores and tools may use it.
 add_library(aras_config STATIC src/config.cpp src/bus.cpp src/clock.cpp src/health.cpp
                         src/json.cpp src/lockstep.cpp src/log.cpp src/paths.cpp src/statistics.cpp
-                        src/cli.cpp src/numbers.cpp ${bus_header})
+                        src/cli.cpp src/numbers.cpp src/files.cpp ${bus_header})
 target_include_directories(aras_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(aras_config PUBLIC yaml-cpp nlohmann_json::nlohmann_json PRIVATE aras_warnings)

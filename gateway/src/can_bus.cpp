@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "aras/gateway/candump.hpp"
+#include "aras/runtime/files.hpp"
 
 namespace aras::gateway {
 
@@ -35,8 +36,14 @@ double now_seconds() {
 // ---------------------------------------------------------------------------------------------
 class CandumpBus final : public CanBus {
  public:
-  CandumpBus(const std::string& path, bool realtime) : in_(path), path_(path), realtime_(realtime) {
-    if (!in_) throw CanBusError("candump:" + path + ": cannot open the log");
+  CandumpBus(const std::string& path, bool realtime) : path_(path), realtime_(realtime) {
+    // Read as it replays (logs can be large), so only the file itself is checked here.
+    std::string why = runtime::why_unreadable(path);
+    if (why.empty()) {
+      in_.open(path);
+      if (in_.peek() == std::char_traits<char>::eof()) why = "is empty";
+    }
+    if (!why.empty()) throw CanBusError("candump:" + path + ": " + why + " (a candump log)");
   }
   bool receive(CanFrame& frame, int) override {
     std::string line, error;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "aras/runtime/files.hpp"
+
 namespace aras::gateway {
 
 namespace {
@@ -105,6 +107,7 @@ class Parser {
 
   Dbc parse() {
     while (current_.kind != Token::Kind::kEnd) statement();
+    validate();
     return std::move(dbc_);
   }
 
@@ -210,6 +213,7 @@ class Parser {
 
   void message() {
     DbcMessage m;
+    m.line = start_line_;
     const std::int64_t raw = integer();
     if (raw < 0 || raw > 0xFFFFFFFFLL) fail("message id out of range");
     m.extended = (raw & 0x80000000LL) != 0;
@@ -228,6 +232,7 @@ class Parser {
   DbcSignal signal() {
     DbcSignal s;
     const int line = current_.line;
+    s.line = line;
     s.name = take(Token::Kind::kWord, "a signal name").text;
     if (current_.kind == Token::Kind::kWord && current_.text != ":") {
       const std::string mux = current_.text;
@@ -317,6 +322,7 @@ class Parser {
       DbcMessage* m = message_by_raw_id(integer());
       if (name == "GenMsgCycleTime") {
         const double value = number();
+        if (value < 0) fail("message " + m->name + ": negative GenMsgCycleTime");
         if (value > 0) m->cycle_time_ms = static_cast<int>(value);
       } else {
         skip_statement(start_line_);
@@ -340,6 +346,72 @@ class Parser {
       s->values[value] = take(Token::Kind::kString, "a value description").text;
     }
     expect(";");
+  }
+
+  // The bit positions a signal occupies; false when it reaches past `frame_bits`.
+  static bool bits_of(const DbcSignal& s, int frame_bits, std::vector<int>& out) {
+    out.clear();
+    int position = s.start_bit;
+    for (int k = 0; k < s.length; ++k) {
+      if (s.little_endian) position = s.start_bit + k;
+      if (position < 0 || position >= frame_bits) return false;
+      out.push_back(position);
+      if (!s.little_endian) position = (position % 8 == 0) ? position + 15 : position - 1;
+    }
+    return true;
+  }
+
+  // Whether two signals can be in one frame: not if they are multiplexed under different
+  // multiplexor values. Signals that can must not share a bit.
+  static bool may_coexist(const DbcSignal& a, const DbcSignal& b) {
+    using Multiplex = DbcSignal::Multiplex;
+    return !(a.multiplex == Multiplex::kMultiplexed && b.multiplex == Multiplex::kMultiplexed &&
+             a.multiplex_value != b.multiplex_value);
+  }
+
+  void validate() const {
+    if (dbc_.messages.empty()) lexer_.fail(1, "no message (BO_) in the DBC");
+    std::map<std::pair<std::uint32_t, bool>, const DbcMessage*> ids;
+    std::map<std::string, const DbcMessage*> names;
+    std::vector<int> bits;
+    for (const DbcMessage& m : dbc_.messages) {
+      if (!ids.emplace(std::pair{m.id, m.extended}, &m).second) {
+        lexer_.fail(m.line, "message " + m.name + ": id " + std::to_string(m.id) +
+                                " is also message " + ids[{m.id, m.extended}]->name + "'s");
+      }
+      if (!names.emplace(m.name, &m).second)
+        lexer_.fail(m.line, "message name " + m.name + " used twice");
+      if (m.dlc < 1 || m.dlc > 8) {
+        lexer_.fail(m.line, "message " + m.name + ": DLC " + std::to_string(m.dlc) +
+                                ", the gateway carries classic CAN frames of 1 to 8 bytes");
+      }
+      bool has_multiplexor = false;
+      for (const DbcSignal& s : m.signals)
+        has_multiplexor = has_multiplexor || s.multiplex == DbcSignal::Multiplex::kMultiplexor;
+      std::map<int, std::vector<const DbcSignal*>> on_bit;
+      std::map<std::string, int> signal_names;
+      for (const DbcSignal& s : m.signals) {
+        const std::string what = "signal " + m.name + "." + s.name;
+        if (!signal_names.emplace(s.name, s.line).second) lexer_.fail(s.line, what + " twice");
+        if (s.minimum > s.maximum) lexer_.fail(s.line, what + ": minimum above maximum");
+        if (s.multiplex == DbcSignal::Multiplex::kMultiplexed && !has_multiplexor) {
+          lexer_.fail(s.line, what + ": multiplexed, but the message has no multiplexor (M)");
+        }
+        if (!bits_of(s, m.dlc * 8, bits)) {
+          lexer_.fail(s.line,
+                      what + " reaches past the message's " + std::to_string(m.dlc) + " bytes");
+        }
+        for (const int bit : bits) {
+          for (const DbcSignal* other : on_bit[bit]) {
+            if (may_coexist(*other, s)) {
+              lexer_.fail(s.line,
+                          what + " shares bit " + std::to_string(bit) + " with " + other->name);
+            }
+          }
+          on_bit[bit].push_back(&s);
+        }
+      }
+    }
   }
 
   mutable Lexer lexer_;
@@ -376,11 +448,10 @@ Dbc parse_dbc(const std::string& text, const std::string& origin) {
 }
 
 Dbc load_dbc(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DbcError(path + ": cannot open DBC file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_dbc(text.str(), path);
+  std::string text, error;
+  if (!runtime::read_user_file(path, text, error))
+    throw DbcError(path + ": " + error + " (a DBC file)");
+  return parse_dbc(text, path);
 }
 
 }  // namespace aras::gateway

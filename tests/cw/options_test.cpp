@@ -63,9 +63,15 @@ TEST(CwOptions, ErrorsNameFileAndKey) {
   };
   EXPECT_EQ(error_loading(replace("nodes: 101", "nodes: 50")),
             "cw.yaml: planner.nodes: 50 is out of range [101, 1001]");
-  EXPECT_EQ(
-      error_loading(replace("rider_profile: normal", "rider_profile: daredevil")),
-      std::string(ARAS_CW_CONFIG_DIR) + "/profiles/daredevil.yaml: cannot open configuration file");
+  EXPECT_EQ(error_loading(replace("rider_profile: normal", "rider_profile: daredevil")),
+            "cw.yaml: rider_profile: " + std::string(ARAS_CW_CONFIG_DIR) +
+                "/profiles/daredevil.yaml: cannot open: No such file or directory (a configuration "
+                "file)");
+  // The file's own mistakes first, then those of the profile it names.
+  std::string both = replace("rider_profile: normal", "rider_profile: daredevil");
+  both.replace(both.find("imminent_jerk: -5.0"), 19, "imminent_jerk: -2.0");
+  EXPECT_EQ(error_loading(both),
+            "cw.yaml: warning.imminent_jerk: must be below warning.cautionary_jerk");
   EXPECT_EQ(error_loading(replace("imminent_jerk: -5.0", "imminent_jerk: -2.0")),
             "cw.yaml: warning.imminent_jerk: must be below warning.cautionary_jerk");
   EXPECT_EQ(error_loading(replace("jerk_window: 0.3", "jerk_window: 0.3\n  jerk_windw: 1")),

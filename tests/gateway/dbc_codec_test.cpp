@@ -67,6 +67,63 @@ TEST(Dbc, SyntaxErrorsNameTheLine) {
   EXPECT_THROW(load_dbc("/nonexistent.dbc"), DbcError);
 }
 
+// What would decode garbage or drop signals at run time is refused when the DBC loads.
+TEST(Dbc, InconsistentDatabasesAreRefusedAtLoadWithTheLine) {
+  const std::string head = "VERSION \"1\"\n\nBO_ 256 M: 8 X\n";
+  EXPECT_EQ(dbc_error("VERSION \"1\"\n"), "bad.dbc:1: no message (BO_) in the DBC");
+  EXPECT_EQ(
+      dbc_error(head + " SG_ A : 0|8@1+ (1,0) [0|1] \"\" Y\n SG_ B : 4|8@1+ (1,0) [0|1] \"\" Y\n"),
+      "bad.dbc:5: signal M.B shares bit 4 with A");
+  EXPECT_EQ(
+      dbc_error(head + " SG_ A : 7|8@0+ (1,0) [0|1] \"\" Y\n SG_ B : 0|1@1+ (1,0) [0|1] \"\" Y\n"),
+      "bad.dbc:5: signal M.B shares bit 0 with A")
+      << "Motorola: bit 7 down to bit 0 of byte 0";
+  EXPECT_EQ(dbc_error(head + "BO_ 256 N: 8 X\n"),
+            "bad.dbc:4: message N: id 256 is also message M's");
+  EXPECT_EQ(dbc_error(head + "BO_ 257 M: 8 X\n"), "bad.dbc:4: message name M used twice");
+  EXPECT_EQ(
+      dbc_error(head + " SG_ A : 0|8@1+ (1,0) [0|1] \"\" Y\n SG_ A : 8|8@1+ (1,0) [0|1] \"\" Y\n"),
+      "bad.dbc:5: signal M.A twice");
+  EXPECT_EQ(dbc_error(head + " SG_ A : 60|8@1+ (1,0) [0|1] \"\" Y\n"),
+            "bad.dbc:4: signal M.A reaches past the message's 8 bytes");
+  EXPECT_EQ(dbc_error("BO_ 256 M: 2 X\n SG_ A : 16|8@1+ (1,0) [0|1] \"\" Y\n"),
+            "bad.dbc:2: signal M.A reaches past the message's 2 bytes");
+  for (const char* dlc : {"0", "9", "64"}) {
+    EXPECT_EQ(dbc_error(std::string("BO_ 256 M: ") + dlc + " X\n"),
+              std::string("bad.dbc:1: message M: DLC ") + dlc +
+                  ", the gateway carries classic CAN frames of 1 to 8 bytes");
+  }
+  EXPECT_EQ(dbc_error(head + " SG_ A : 0|8@1+ (1,0) [5|1] \"\" Y\n"),
+            "bad.dbc:4: signal M.A: minimum above maximum");
+  EXPECT_EQ(dbc_error(head + " SG_ A m0 : 0|8@1+ (1,0) [0|1] \"\" Y\n"),
+            "bad.dbc:4: signal M.A: multiplexed, but the message has no multiplexor (M)");
+  EXPECT_EQ(dbc_error(head + "BA_ \"GenMsgCycleTime\" BO_ 256 -10;\n"),
+            "bad.dbc:4: message M: negative GenMsgCycleTime");
+  // Multiplexed under different values, signals may share bits; under the same value not.
+  const std::string mux = head +
+                          " SG_ S M : 0|8@1+ (1,0) [0|3] \"\" Y\n"
+                          " SG_ A m0 : 8|8@1+ (1,0) [0|1] \"\" Y\n"
+                          " SG_ B m1 : 8|8@1+ (1,0) [0|1] \"\" Y\n";
+  EXPECT_EQ(dbc_error(mux), "");
+  EXPECT_EQ(dbc_error(mux + " SG_ C m0 : 12|8@1+ (1,0) [0|1] \"\" Y\n"),
+            "bad.dbc:7: signal M.C shares bit 12 with A");
+}
+
+TEST(Dbc, DirectoriesAndEmptyFilesAreNotDatabases) {
+  const auto error_of = [](const std::string& path) {
+    try {
+      load_dbc(path);
+    } catch (const DbcError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("/tmp"), "/tmp: is a directory, not a file (a DBC file)");
+  EXPECT_EQ(error_of("/dev/null"), "/dev/null: is not a regular file (a DBC file)");
+  EXPECT_EQ(error_of("/nonexistent.dbc"),
+            "/nonexistent.dbc: cannot open: No such file or directory (a DBC file)");
+}
+
 DbcSignal signal(int start, int length, bool intel, bool is_signed) {
   DbcSignal s;
   s.start_bit = start, s.length = length, s.little_endian = intel, s.is_signed = is_signed;

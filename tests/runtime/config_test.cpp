@@ -33,7 +33,11 @@ TEST(Config, ReadsValuesWithinRange) {
 
 TEST(Config, MissingFileNamesTheFile) {
   EXPECT_EQ(error_of([] { ConfigNode::load_file("/nonexistent/cw.yaml"); }),
-            "/nonexistent/cw.yaml: cannot open configuration file");
+            "/nonexistent/cw.yaml: cannot open: No such file or directory (a configuration file)");
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/tmp"); }),
+            "/tmp: is a directory, not a file (a configuration file)");
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/null"); }),
+            "/dev/null: is not a regular file (a configuration file)");
 }
 
 TEST(Config, SyntaxErrorNamesFileAndLine) {

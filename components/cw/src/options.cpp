@@ -59,12 +59,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
 
   o.vehicle = vehicle::load_vehicle(config.child("vehicle"));
   o.friction = load_friction(config.child("friction"));
-  o.rider = load_rider_profile(config.text("rider_profile"), profiles_dir);
-  if (o.rider.ax_brake_max > o.friction.ax_max || o.rider.ax_accel_max > o.friction.ax_max ||
-      o.rider.ay_max > o.friction.ay_max) {
-    throw ConfigError(config.where("rider_profile") + ": the rider envelope of '" + o.rider.name +
-                      "' exceeds the friction limits");
-  }
+  const std::string rider_profile = config.text("rider_profile");
 
   const ConfigNode warning = config.child("warning");
   WarningOptions& w = o.warning;
@@ -88,6 +83,17 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   }
   if (w.full_risk_jerk >= w.imminent_jerk) {
     throw ConfigError(warning.where("full_risk_jerk") + ": must be below warning.imminent_jerk");
+  }
+  // Last, so that the mistakes in this file are named before those of the file it points to.
+  try {
+    o.rider = load_rider_profile(rider_profile, profiles_dir);
+  } catch (const ConfigError& e) {
+    throw ConfigError(config.where("rider_profile") + ": " + e.what());
+  }
+  if (o.rider.ax_brake_max > o.friction.ax_max || o.rider.ax_accel_max > o.friction.ax_max ||
+      o.rider.ay_max > o.friction.ay_max) {
+    throw ConfigError(config.where("rider_profile") + ": the rider envelope of '" + o.rider.name +
+                      "' exceeds the friction limits");
   }
   return o;
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "aras/road/map.hpp"
+#include "aras/runtime/files.hpp"
 
 namespace aras::road {
 
@@ -380,11 +381,11 @@ Map parse_opendrive(const std::string& text_in, const std::string& origin) {
 }
 
 Map load_opendrive(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path + ": cannot open OpenDRIVE file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_opendrive(text.str(), path);
+  std::string text, error;
+  if (!runtime::read_user_file(path, text, error)) {
+    throw MapError(path + ": " + error + " (an OpenDRIVE file)");
+  }
+  return parse_opendrive(text, path);
 }
 
 }  // namespace aras::road

@@ -7,6 +7,7 @@
 #include <functional>
 #include <sstream>
 
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/numbers.hpp"
 
 namespace aras::runtime {
@@ -24,11 +25,12 @@ ConfigNode::ConfigNode(std::shared_ptr<Shared> shared, YAML::Node node, std::str
     : shared_(std::move(shared)), node_(std::move(node)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open configuration file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return from_string(text.str(), path);
+  // An empty file is a configuration of defaults.
+  std::string text, error;
+  if (!read_user_file(path, text, error, true)) {
+    throw ConfigError(path + ": " + error + " (a configuration file)");
+  }
+  return from_string(text, path);
 }
 
 ConfigNode ConfigNode::from_string(const std::string& text, const std::string& origin) {

@@ -34,6 +34,7 @@ struct DbcSignal {
   std::int64_t multiplex_value = 0;  // for kMultiplexed: the multiplexor value it appears under
   std::map<std::int64_t, std::string> values;  // VAL_
   std::string comment;
+  int line = 0;  // of its SG_ in the file, for errors [-]
 };
 
 struct DbcMessage {
@@ -45,6 +46,7 @@ struct DbcMessage {
   std::vector<DbcSignal> signals;
   std::string comment;
   std::optional<int> cycle_time_ms;  // GenMsgCycleTime, when set and > 0 [ms]
+  int line = 0;                      // of its BO_ in the file, for errors [-]
 
   const DbcSignal* signal(const std::string& name) const;
 };
@@ -59,6 +61,12 @@ struct Dbc {
   const DbcMessage* message(const std::string& name) const;
 };
 
+// Besides the syntax, what would make frames decode wrongly is refused here, at load, as
+// "file:line: what": no message, duplicate message ids or names, duplicate signal names in a
+// message, a DLC outside 1..8 (the gateway carries classic CAN frames), a signal reaching past
+// its message's DLC, two signals sharing a bit (unless multiplexed under different values), a
+// multiplexed signal without a multiplexor, a minimum above the maximum, a negative
+// GenMsgCycleTime.
 Dbc parse_dbc(const std::string& text, const std::string& origin);
 Dbc load_dbc(const std::string& path);
 
