@@ -11,6 +11,11 @@ node:
 dbc: motorcycle.dbc                   # relative to this file or absolute
 can: udp-multicast://239.74.163.2:43113
 
+e2e:
+  # A received counter may advance by up to this much since the last good frame [-], 1..15; the
+  # frames in between are counted as lost (aras/health), not the good frame dropped with them.
+  max_delta_counter: 3
+
 receive:
   aras/sensor/imu:
     publish_on: IMU_Rates             # one sample per frame of this message
@@ -70,8 +75,9 @@ transmit:
       ARAS_Function: {field: function, values: {ARAS_FUNCTION_CURVE_WARNING: 1, ARAS_FUNCTION_SPEED_ALERT: 2, ARAS_FUNCTION_FRONTAL_COLLISION_WARNING: 3, ARAS_FUNCTION_INTERSECTION_SUPPORT: 4, ARAS_FUNCTION_LANE_CHANGE_SUPPORT: 5}}
       ARAS_Level: {field: level, values: {WARNING_LEVEL_NONE: 0, WARNING_LEVEL_CAUTIONARY: 1, WARNING_LEVEL_IMMINENT: 2, WARNING_LEVEL_UNAVAILABLE: 7}}
       ARAS_RiskIndex: risk_index
-      ARAS_DistanceToEvent: distance_to_event
-      ARAS_TimeToEvent: time_to_event
+      # No event ahead (a negative field, -1) goes out as the DBC's NoEvent value, not as 0 m.
+      ARAS_DistanceToEvent: {field: distance_to_event, negative: NoEvent}
+      ARAS_TimeToEvent: {field: time_to_event, negative: NoEvent}
       ARAS_RecommendedAccel: recommended_accel
   aras/hmi/command:
     message: HMI_Command

@@ -78,7 +78,8 @@ int decode_main(const DecodeArguments& args) {
   }
   if (bus->malformed() > 0) {
     std::fprintf(stderr, "aras-gateway: %llu malformed input(s) skipped; last: %s\n",
-                 static_cast<unsigned long long>(bus->malformed()), bus->last_error().c_str());
+                 static_cast<unsigned long long>(bus->malformed()),
+                 bus->last_receive_error().c_str());
   }
   return 0;
 }

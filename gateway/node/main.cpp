@@ -100,6 +100,7 @@ int node_main(const Arguments& args) {
     config.skip("can");
   const Dbc dbc = load_dbc(dbc_file);
   const GatewayMapping mapping = load_mapping(config, dbc);
+  const GatewayOptions gateway_options = load_gateway_options(config);
   const aras::runtime::NodeOptions node_options =
       aras::runtime::load_node_options(config, "gateway");
   config.finish();
@@ -126,7 +127,7 @@ int node_main(const Arguments& args) {
   }
 
   // Before the node: its callbacks hold the gateway, which must outlive them.
-  Gateway gateway(dbc, mapping, *bus, record.is_open() ? &record : nullptr);
+  Gateway gateway(dbc, mapping, *bus, record.is_open() ? &record : nullptr, gateway_options);
   aras::runtime::Node node(node_options);
   std::map<const ReceiveMapping*, SensorWriter> writers;
   for (const ReceiveMapping& r : mapping.receive) {

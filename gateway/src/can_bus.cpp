@@ -19,6 +19,7 @@
 
 #include "aras/gateway/candump.hpp"
 #include "aras/runtime/files.hpp"
+#include "aras/runtime/log.hpp"
 
 namespace aras::gateway {
 
@@ -45,21 +46,22 @@ class CandumpBus final : public CanBus {
     }
     if (!why.empty()) throw CanBusError("candump:" + path + ": " + why + " (a candump log)");
   }
-  bool receive(CanFrame& frame, int) override {
-    std::string line, error;
-    while (std::getline(in_, line)) {
-      ++line_number_;
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      if (!parse_candump_line(line, frame, error)) {
-        ++malformed_;
-        last_error_ = path_ + ":" + std::to_string(line_number_) + ": " + error;
-        continue;
+  // At the recorded pace, a frame not yet due waits at most `timeout_ms` here (and is handed
+  // out by a later call), so that a reader stops within its timeout even in a long gap.
+  bool receive(CanFrame& frame, int timeout_ms) override {
+    if (!pending_ && !read_next()) return false;
+    if (realtime_) {
+      const auto now = std::chrono::steady_clock::now();
+      const auto limit = now + std::chrono::milliseconds(std::max(timeout_ms, 0));
+      if (due_ > limit) {
+        std::this_thread::sleep_until(limit);
+        return false;
       }
-      pace(frame.timestamp);
-      return true;
+      if (due_ > now) std::this_thread::sleep_until(due_);
     }
-    done_ = true;
-    return false;
+    frame = next_;
+    pending_ = false;
+    return true;
   }
   bool send(const CanFrame&) override {
     last_error_ = "candump:" + path_ + " is a replay: it cannot send";
@@ -69,30 +71,60 @@ class CandumpBus final : public CanBus {
   std::uint64_t malformed() const override { return malformed_; }
 
  private:
-  // Sleeps so that frames come out at the pace they were recorded.
-  void pace(double stamp) {
-    if (!realtime_) return;
+  // The next good line into next_, with the wall time it is due at; false at the end.
+  bool read_next() {
+    std::string line, error;
+    while (std::getline(in_, line)) {
+      ++line_number_;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (!parse_candump_line(line, next_, error)) {
+        ++malformed_;
+        last_receive_error_ = path_ + ":" + std::to_string(line_number_) + ": " + error;
+        continue;
+      }
+      schedule(next_.timestamp);
+      pending_ = true;
+      return true;
+    }
+    done_ = true;
+    return false;
+  }
+
+  // Frames come out at the pace they were recorded, except that a gap longer than kMaxGap (a
+  // log of two drives, a clock step) is replayed as kMaxGap and reported, not slept through.
+  void schedule(double stamp) {
     const auto now = std::chrono::steady_clock::now();
     if (first_) {
       first_ = false;
-      start_wall_ = now;
-      start_stamp_ = stamp;
-      return;
+      due_ = now;
+    } else {
+      double gap = stamp - last_stamp_;
+      if (gap < 0.0 || gap > kMaxGap) {
+        runtime::log(runtime::LogLevel::kWarning,
+                     "candump:" + path_ + ":" + std::to_string(line_number_) + ": a gap of " +
+                         std::to_string(gap) + " s in the timestamps, replayed as " +
+                         (gap < 0.0 ? std::string("none") : std::to_string(kMaxGap) + " s"));
+        gap = gap < 0.0 ? 0.0 : kMaxGap;
+      }
+      due_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(gap));
     }
-    const auto due = start_wall_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                       std::chrono::duration<double>(stamp - start_stamp_));
-    if (due > now) std::this_thread::sleep_until(due);
+    last_stamp_ = stamp;
   }
+
+  static constexpr double kMaxGap = 1.0;  // [s]
 
   std::ifstream in_;
   std::string path_;
   bool realtime_;
   bool done_ = false;
   bool first_ = true;
+  bool pending_ = false;  // next_ read, not yet handed out
+  CanFrame next_;
   std::uint64_t malformed_ = 0;
   std::uint64_t line_number_ = 0;
-  std::chrono::steady_clock::time_point start_wall_;
-  double start_stamp_ = 0.0;
+  std::chrono::steady_clock::time_point due_;  // when next_ is due
+  double last_stamp_ = 0.0;                    // of the frame before next_ [s]
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -148,10 +180,16 @@ class UdpMulticastBus final : public CanBus {
                             .count();
       if (!wait_readable(fd_, static_cast<int>(std::max<long long>(left, 0)))) return false;
       char buffer[4096];
-      const ssize_t size = recv(fd_, buffer, sizeof buffer, 0);
+      // MSG_TRUNC: the datagram's real size, so that a longer one is not read as its first part.
+      const ssize_t size = recv(fd_, buffer, sizeof buffer, MSG_TRUNC);
       if (size <= 0) return false;
-      if (unpack(buffer, static_cast<std::size_t>(size), frame)) return true;
+      const std::string problem =
+          static_cast<std::size_t>(size) > sizeof buffer
+              ? "datagram of " + std::to_string(size) + " bytes, larger than any frame"
+              : decode_udp_multicast_datagram(buffer, static_cast<std::size_t>(size), frame);
+      if (problem.empty()) return true;
       ++malformed_;
+      last_receive_error_ = url_ + ": malformed datagram: " + problem;
     }
   }
 
@@ -205,60 +243,6 @@ class UdpMulticastBus final : public CanBus {
   }
 
   // Any malformed datagram is rejected, never trusted.
-  static bool unpack(const char* data, std::size_t size, CanFrame& frame) {
-    try {
-      const msgpack::object_handle handle = msgpack::unpack(data, size);
-      const msgpack::object& root = handle.get();
-      if (root.type != msgpack::type::MAP) return false;
-      frame = CanFrame{};
-      bool has_id = false, has_data = false;
-      for (std::uint32_t i = 0; i < root.via.map.size; ++i) {
-        const msgpack::object_kv& kv = root.via.map.ptr[i];
-        if (kv.key.type != msgpack::type::STR) return false;
-        const std::string key = kv.key.as<std::string>();
-        const msgpack::object& v = kv.val;
-        if (key == "timestamp") {
-          frame.timestamp = v.as<double>();
-        } else if (key == "arbitration_id") {
-          frame.id = v.as<std::uint32_t>();
-          has_id = true;
-        } else if (key == "is_extended_id") {
-          frame.extended = v.as<bool>();
-        } else if (key == "is_remote_frame") {
-          frame.rtr = v.as<bool>();
-        } else if (key == "is_error_frame") {
-          frame.error = v.as<bool>();
-        } else if (key == "channel") {
-          if (v.type == msgpack::type::STR)
-            frame.channel = v.as<std::string>();
-          else if (v.type == msgpack::type::POSITIVE_INTEGER)
-            frame.channel = std::to_string(v.as<std::uint64_t>());
-        } else if (key == "dlc") {
-          const auto dlc = v.as<unsigned>();
-          if (dlc > 64) return false;
-          frame.length = static_cast<std::uint8_t>(dlc);
-        } else if (key == "data") {
-          if (v.type != msgpack::type::BIN || v.via.bin.size > 64) return false;
-          std::memcpy(frame.data.data(), v.via.bin.ptr, v.via.bin.size);
-          frame.length = static_cast<std::uint8_t>(v.via.bin.size);
-          has_data = true;
-        } else if (key == "is_fd") {
-          frame.fd = v.as<bool>();
-        } else if (key == "bitrate_switch") {
-          frame.brs = v.as<bool>();
-        } else if (key == "error_state_indicator") {
-          frame.esi = v.as<bool>();
-        }
-      }
-      if (!has_id || (!has_data && !frame.rtr)) return false;
-      if (frame.id > (frame.extended ? 0x1FFFFFFFu : 0x7FFu)) return false;
-      if (!frame.fd && frame.length > 8) return false;
-      return true;
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-
   std::string url_;
   int fd_ = -1;
   sockaddr_in destination_{};
@@ -360,6 +344,67 @@ class SocketCanBus final : public CanBus {
 };
 
 }  // namespace
+
+std::string decode_udp_multicast_datagram(const char* data, std::size_t size, CanFrame& frame) {
+  try {
+    std::size_t used = 0;
+    // Bounded like a frame, so that a datagram announcing a 2^32-element array is refused
+    // instead of allocated (the fuzzer found one asking for 128 GiB).
+    const msgpack::unpack_limit limit(/*array=*/16, /*map=*/32, /*str=*/256, /*bin=*/64,
+                                      /*ext=*/0, /*depth=*/2);
+    const msgpack::object_handle handle =
+        msgpack::unpack(data, size, used, nullptr, nullptr, limit);
+    if (used != size) return std::to_string(size - used) + " bytes after the frame";
+    const msgpack::object& root = handle.get();
+    if (root.type != msgpack::type::MAP) return "not a msgpack map";
+    frame = CanFrame{};
+    bool has_id = false, has_data = false;
+    for (std::uint32_t i = 0; i < root.via.map.size; ++i) {
+      const msgpack::object_kv& kv = root.via.map.ptr[i];
+      if (kv.key.type != msgpack::type::STR) return "a key that is not a string";
+      const std::string key = kv.key.as<std::string>();
+      const msgpack::object& v = kv.val;
+      if (key == "timestamp") {
+        frame.timestamp = v.as<double>();
+      } else if (key == "arbitration_id") {
+        frame.id = v.as<std::uint32_t>();
+        has_id = true;
+      } else if (key == "is_extended_id") {
+        frame.extended = v.as<bool>();
+      } else if (key == "is_remote_frame") {
+        frame.rtr = v.as<bool>();
+      } else if (key == "is_error_frame") {
+        frame.error = v.as<bool>();
+      } else if (key == "channel") {
+        if (v.type == msgpack::type::STR)
+          frame.channel = v.as<std::string>();
+        else if (v.type == msgpack::type::POSITIVE_INTEGER)
+          frame.channel = std::to_string(v.as<std::uint64_t>());
+      } else if (key == "dlc") {
+        const auto dlc = v.as<unsigned>();
+        if (dlc > 64) return "dlc " + std::to_string(dlc);
+        frame.length = static_cast<std::uint8_t>(dlc);
+      } else if (key == "data") {
+        if (v.type != msgpack::type::BIN || v.via.bin.size > 64) return "data not 0..64 bytes";
+        std::memcpy(frame.data.data(), v.via.bin.ptr, v.via.bin.size);
+        frame.length = static_cast<std::uint8_t>(v.via.bin.size);
+        has_data = true;
+      } else if (key == "is_fd") {
+        frame.fd = v.as<bool>();
+      } else if (key == "bitrate_switch") {
+        frame.brs = v.as<bool>();
+      } else if (key == "error_state_indicator") {
+        frame.esi = v.as<bool>();
+      }
+    }
+    if (!has_id || (!has_data && !frame.rtr)) return "no arbitration_id or data";
+    if (frame.id > (frame.extended ? 0x1FFFFFFFu : 0x7FFu)) return "identifier out of range";
+    if (!frame.fd && frame.length > 8) return "more than 8 bytes in a classic frame";
+    return "";
+  } catch (const std::exception& e) {
+    return std::string("not a frame (") + e.what() + ")";
+  }
+}
 
 std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions& options) {
   if (url.rfind("socketcan:", 0) == 0) {

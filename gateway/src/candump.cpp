@@ -39,6 +39,11 @@ bool parse_candump_line(const std::string& line, CanFrame& frame, std::string& e
     error = "timestamp '" + seconds + "' is not a number";
     return false;
   }
+  // Seconds since the epoch (or since boot): never negative, and not beyond the year 5000.
+  if (!(frame.timestamp >= 0.0 && frame.timestamp < 1e11)) {
+    error = "timestamp '" + seconds + "' is not a time";
+    return false;
+  }
   frame.channel = channel;
   const std::size_t hash = body.find('#');
   if (hash == std::string::npos || hash == 0) {
@@ -113,6 +118,12 @@ bool parse_candump_line(const std::string& line, CanFrame& frame, std::string& e
     i += 2;
   }
   frame.length = static_cast<std::uint8_t>(bytes);
+  // CAN FD carries 0 to 8, 12, 16, 20, 24, 32, 48 or 64 bytes, nothing in between.
+  if (frame.fd && bytes > 8 && bytes != 12 && bytes != 16 && bytes != 20 && bytes != 24 &&
+      bytes != 32 && bytes != 48 && bytes != 64) {
+    error = std::to_string(bytes) + " data bytes: not a CAN FD length";
+    return false;
+  }
   return true;
 }
 

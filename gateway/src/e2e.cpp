@@ -73,9 +73,12 @@ E2eResult E2eChecker::check(const DbcMessage& message, const E2eSignals& signals
   const bool first = found == last_counter_.end();
   const int previous = first ? 0 : found->second;
   last_counter_[message.id] = value;  // resynchronise on every CRC-valid frame
+  last_lost_ = 0;
   if (first) return E2eResult::kOk;
-  if (value == previous) return E2eResult::kRepeatedCounter;
-  if (value != (previous + 1) % 16) return E2eResult::kSkippedCounter;
+  const int delta = (value - previous + 16) % 16;
+  if (delta == 0) return E2eResult::kRepeatedCounter;
+  if (delta > max_delta_) return E2eResult::kSkippedCounter;
+  last_lost_ = delta - 1;
   return E2eResult::kOk;
 }
 

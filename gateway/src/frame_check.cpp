@@ -25,6 +25,7 @@ FrameCheck check_frame(const Dbc& dbc, const CanFrame& frame, E2eChecker& checke
   } else if (const auto e2e = e2e_signals(*message)) {
     const E2eResult result = checker.check(*message, *e2e, frame);
     if (result != E2eResult::kOk) check.error = to_string(result);
+    check.lost = checker.last_lost();
   }
   if (check.error.empty()) {
     for (const DecodedSignal& d : decoded) {

@@ -6,9 +6,19 @@
 
 namespace aras::gateway {
 
-void ReasonCounter::count(const std::string& reason) {
-  ++current_[reason];
-  ++total_;
+void ReasonCounter::count(const std::string& reason, std::uint64_t times) {
+  current_[reason] += times;
+  total_ += times;
+}
+
+GatewayOptions load_gateway_options(const runtime::ConfigNode& config) {
+  GatewayOptions options;
+  if (config.has("e2e")) {
+    const runtime::ConfigNode e2e = config.child("e2e");
+    options.max_delta_counter =
+        static_cast<int>(e2e.integer_or("max_delta_counter", options.max_delta_counter, 1, 15));
+  }
+  return options;
 }
 
 const std::string& ReasonCounter::recent(double now) {
@@ -29,9 +39,11 @@ Gateway::Gateway(const Dbc& dbc, const GatewayMapping& mapping, CanBus& bus, std
       bus_(bus),
       record_(record),
       options_(options),
+      checker_(options.max_delta_counter),
       assembler_(mapping),
       ring_(std::max<std::size_t>(options.queue_capacity, 1)),
       dropped_(1.0),
+      lost_(1.0),
       failed_sends_(1.0) {}
 
 Gateway::~Gateway() {
@@ -45,10 +57,18 @@ void Gateway::start() {
 }
 
 void Gateway::receive_loop() {
+  std::uint64_t malformed = 0;
   while (running_.load()) {
     CanFrame frame;
     // The timeout bounds how long stopping waits for a quiet bus.
-    if (!bus_.receive(frame, 100)) {
+    const bool received = bus_.receive(frame, 100);
+    if (const std::uint64_t total = bus_.malformed(); total > malformed) {
+      // What the backend itself refused (bad datagrams, bad log lines), with its last reason.
+      std::lock_guard<std::mutex> lock(mutex_);
+      dropped_.count(bus_.last_receive_error(), total - malformed);
+      malformed = total;
+    }
+    if (!received) {
       if (bus_.end_of_input()) {
         input_ended_.store(true);
         return;
@@ -68,6 +88,7 @@ void Gateway::on_frame(const CanFrame& frame, double now) {
                                             : check.message->name + ": " + check.error);
     return;
   }
+  if (check.lost > 0) lost_.count(check.message->name, static_cast<std::uint64_t>(check.lost));
   // Our own transmissions, looped back by multicast, decode like any frame and feed no topic.
   completed_.clear();
   assembler_.on_frame(*check.message, decoded_, now, completed_);
@@ -125,6 +146,7 @@ std::string Gateway::health(double now) {
     reason += (reason.empty() ? "" : "; ") + std::string(what) + " in the last second: " + reasons;
   };
   add("dropped", dropped_.recent(now));
+  add("lost (E2E counter)", lost_.recent(now));
   add("failed to send", failed_sends_.recent(now));
   return reason;
 }

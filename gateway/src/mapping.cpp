@@ -161,6 +161,16 @@ GatewayMapping load_mapping(const ConfigNode& config, const Dbc& dbc) {
           rule.field = field_of(*t.topic, spec, "field", spec.text("field"));
           rule.scale = spec.number_or("scale", 1.0, -1e9, 1e9);
           values = enumerator_values(spec, rule.field, "field");
+          if (spec.has("negative")) {
+            const std::string none = spec.text("negative");
+            for (const auto& [raw, description] : rule.signal->values) {
+              if (description == none) rule.raw_when_negative = raw;
+            }
+            if (!rule.raw_when_negative) {
+              throw ConfigError(spec.where("negative") + ": the DBC gives " + signal_name +
+                                " no value '" + none + "' (VAL_)");
+            }
+          }
         } else {
           rule.field = field_of(*t.topic, signals, signal_name, signals.text(signal_name));
           require_values(signals, signal_name, rule.field);
@@ -307,6 +317,8 @@ bool encode_transmit(const TransmitMapping& mapping, const std::vector<double>& 
         return false;
       }
       raw = *mapped;
+    } else if (value < 0.0 && rule.raw_when_negative) {
+      raw = *rule.raw_when_negative;
     } else {
       double physical = value * rule.scale;
       if (rule.signal->minimum != 0.0 || rule.signal->maximum != 0.0) {

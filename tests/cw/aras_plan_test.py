@@ -84,6 +84,13 @@ def main(plan, road):
         "missing speed": ["--road", road, "--s0", "0"],
         "unknown profile": ["--road", road, "--s0", "0", "--speed", "20", "--profile", "reckless"],
         "unknown road": ["--road", road, "--road-id", "999", "--s0", "0", "--speed", "20"],
+        # One argument must not ask for unbounded work (std::length_error, exit 134, before).
+        "speed 1e300": ["--road", road, "--s0", "0", "--speed", "1e300"],
+        "speed above the planner's range": ["--road", road, "--s0", "0", "--speed", "120"],
+        "1e18 plans": ["--road", road, "--s0", "0", "--speed", "20", "--approach", "1e9",
+                       "--step", "1e-9"],
+        "1e6 plans": ["--road", road, "--s0", "0", "--speed", "20", "--approach", "1e5",
+                      "--step", "0.1"],
     }
     for what, args in bad.items():
         result = run([plan] + args)

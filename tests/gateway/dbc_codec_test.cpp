@@ -2,10 +2,12 @@
 // and the candump format.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <random>
 #include <sstream>
 
+#include "aras/gateway/can_bus.hpp"
 #include "aras/gateway/candump.hpp"
 #include "aras/gateway/dbc.hpp"
 #include "aras/gateway/e2e.hpp"
@@ -277,6 +279,37 @@ TEST(E2e, CounterAndCrcErrorsAreCaught) {
   EXPECT_EQ(receiver.check(message, signals, frame), E2eResult::kTooShort);
 }
 
+// One corrupted or lost frame costs that frame only, not the good one after it (10 % corrupted
+// IMU frames gave 77 Hz on the topic, not 90, when any jump was refused).
+TEST(E2e, ACounterJumpUpToTheMaximumIsAcceptedAndTheLostFramesCounted) {
+  const DbcMessage& message = *vehicle_dbc().message("IMU_Rates");
+  const E2eSignals signals = *e2e_signals(message);
+  E2eProtector sender;
+  E2eChecker receiver(3);
+  CanFrame frame;
+  frame.id = message.id;
+  frame.length = 8;
+  int accepted = 0, lost = 0;
+  for (int i = 0; i < 100; ++i) {
+    sender.protect(message, signals, frame);
+    CanFrame received = frame;
+    if (i % 10 == 5) received.data[1] ^= 0x40;  // corrupted on the wire
+    if (receiver.check(message, signals, received) == E2eResult::kOk) {
+      ++accepted;
+      lost += receiver.last_lost();
+    }
+  }
+  EXPECT_EQ(accepted, 90);
+  EXPECT_EQ(lost, 10) << "the corrupted frames, counted as lost by the next good one";
+  for (int i = 0; i < 3; ++i) sender.protect(message, signals, frame);  // 2 frames never sent
+  EXPECT_EQ(receiver.check(message, signals, frame), E2eResult::kOk) << "a delta of 3";
+  EXPECT_EQ(receiver.last_lost(), 2);
+  for (int i = 0; i < 4; ++i) sender.protect(message, signals, frame);  // a delta of 4: too many
+  EXPECT_EQ(receiver.check(message, signals, frame), E2eResult::kSkippedCounter);
+  sender.protect(message, signals, frame);
+  EXPECT_EQ(receiver.check(message, signals, frame), E2eResult::kOk) << "in sequence again";
+}
+
 TEST(Candump, ParsesAndFormatsEveryFrameKind) {
   CanFrame frame;
   std::string error;
@@ -302,10 +335,53 @@ TEST(Candump, ParsesAndFormatsEveryFrameKind) {
   EXPECT_EQ(format_candump_line(frame), "(3.000000) can0 123##311223344556677889900AABB");
   for (const char* bad :
        {"", "can0 123#00", "(x) can0 123#00", "(1) can0 12#00", "(1) can0 800#00", "(1) can0 123#0",
-        "(1) can0 123#GG", "(1) can0 123#000102030405060708", "(1) can0 123"}) {
+        "(1) can0 123#GG", "(1) can0 123#000102030405060708", "(1) can0 123",
+        // Not times, and a CAN FD length that does not exist (15 bytes).
+        "(-1.0) can0 123#00", "(nan) can0 123#00", "(1e300) can0 123#00", "(inf) can0 123#00",
+        "(1.0) can0 123##0112233445566778899AABBCCDDEEFF"}) {
     EXPECT_FALSE(parse_candump_line(bad, frame, error)) << bad;
     EXPECT_FALSE(error.empty()) << bad;
   }
+}
+
+// A replay at the recorded pace neither sleeps through a gap of years in the timestamps nor
+// keeps its reader from stopping: each receive returns within its timeout.
+TEST(Candump, AReplayCapsGapsAndReturnsWithinItsTimeout) {
+  const std::string path = testing::TempDir() + "/gap.log";
+  {
+    std::ofstream log(path);
+    log << "(1700000000.000000) can0 100#00\n(1800000000.000000) can0 101#00\n";
+  }
+  const auto bus = open_can_bus("candump:" + path, {});
+  CanFrame frame;
+  ASSERT_TRUE(bus->receive(frame, 100));
+  EXPECT_EQ(frame.id, 0x100u);
+  const auto start = std::chrono::steady_clock::now();
+  int calls = 0;
+  while (!bus->receive(frame, 100)) {
+    ++calls;
+    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30))
+        << "the gap was slept through";
+  }
+  EXPECT_EQ(frame.id, 0x101u);
+  EXPECT_GE(calls, 5) << "the 1 s the gap is replayed as passes in 100 ms receives";
+  EXPECT_FALSE(bus->receive(frame, 100));
+  EXPECT_TRUE(bus->end_of_input());
+}
+
+TEST(Candump, DirectoriesAndEmptyLogsAreRefused) {
+  const auto error_of = [](const std::string& url) {
+    try {
+      open_can_bus(url, {});
+    } catch (const CanBusError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("candump:/tmp"), "candump:/tmp: is a directory, not a file (a candump log)");
+  const std::string empty = testing::TempDir() + "/empty.log";
+  std::ofstream{empty};
+  EXPECT_EQ(error_of("candump:" + empty), "candump:" + empty + ": is empty (a candump log)");
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 // libFuzzer target: bytes as candump log lines, as CAN frames decoded by the vehicle DBC with E2E
-// checks, and as DBC text. Bad input may only be rejected: no crash, no hang, no UB.
+// checks, as a udp-multicast datagram, and as DBC text. Bad input may only be rejected: no crash,
+// no hang, no UB.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <string>
 
+#include "aras/gateway/can_bus.hpp"
 #include "aras/gateway/candump.hpp"
 #include "aras/gateway/dbc.hpp"
 #include "aras/gateway/e2e.hpp"
@@ -39,7 +41,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < raw.length; ++i) raw.data[i] = data[2 + i];
     for (const DbcMessage& m : vehicle.messages) (void)decode_message(m, raw, decoded);
   }
-  // As a DBC.
+  // As a udp-multicast datagram.
+  CanFrame datagram;
+  (void)decode_udp_multicast_datagram(reinterpret_cast<const char*>(data), size, datagram);
+  // As a DBC, with its load-time consistency checks.
   try {
     const Dbc dbc = parse_dbc(text, "fuzz.dbc");
     for (const DbcMessage& m : dbc.messages) (void)decode_message(m, frame, decoded);

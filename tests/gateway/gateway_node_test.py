@@ -1,7 +1,7 @@
 """The gateway node between python-can (udp_multicast, a separate process's view of the CAN bus)
 and DDS: sensor frames become aras/sensor/* samples in SI units, a frame with a wrong CRC is
-dropped and counted, and the cw node's warnings come back as ARAS_Warning frames with a valid
-counter and CRC that decode to the published values.
+dropped and counted (so are datagrams that are not one frame), and the cw node's warnings come
+back as ARAS_Warning frames with a valid counter and CRC that decode to the published values.
 
 usage: gateway_node_test.py ARAS_GATEWAY ARAS_TOPIC ARAS_CW DBC
 """
@@ -10,6 +10,7 @@ import json
 import logging
 import math
 import os
+import socket
 import subprocess
 import sys
 import tempfile
@@ -21,10 +22,13 @@ logging.disable(logging.CRITICAL)
 import can  # noqa: E402
 import canmatrix  # noqa: E402
 import canmatrix.formats  # noqa: E402
+import msgpack  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
 from cross_check_test import crc8_sae_j1850, protect  # noqa: E402
+
+PORT = 43122  # a multicast port of its own, not the shipped 43113
 
 RAW = {  # raw values of one consistent set of sensor frames
     "IMU_Rates": {"IMU_RollRate": 1000, "IMU_PitchRate": -200, "IMU_YawRate": 1500,
@@ -85,11 +89,11 @@ def main(gateway, topic, cw, dbc):
     db = canmatrix.formats.loadp_flat(dbc)
     record = tempfile.NamedTemporaryFile(suffix=".log", delete=False).name
     # A multicast port of its own (not the shipped 43113), as its DDS domain is its own.
-    node = Process([gateway, "--record", record, "--can", "udp-multicast://239.74.163.2:43122"],
+    node = Process([gateway, "--record", record, "--can", "udp-multicast://239.74.163.2:%d" % PORT],
                    name="aras-gateway")
     echoes = {t: Process([topic, "echo", "aras/sensor/" + t, "--json"], name=t)
               for t in ("imu", "gnss", "vehicle", "radar")}
-    bus = can.Bus(interface="udp_multicast", channel="239.74.163.2", port=43122)
+    bus = can.Bus(interface="udp_multicast", channel="239.74.163.2", port=PORT)
     sender = Sender(db, bus)
     planner = None
     try:
@@ -139,6 +143,30 @@ def main(gateway, topic, cw, dbc):
             dropped = first(health, "gateway drops", lambda h: h["component_name"] == "gateway"
                             and h["drops"] > 10 and "wrong CRC" in h["reason"], timeout=10.0)
             check("IMU_Rates: wrong CRC" in dropped["reason"], "per message: %r" % dropped["reason"])
+            # Datagrams that are not one frame are counted too (they never were in node mode),
+            # and one larger than the read buffer is not taken for the frame it starts with.
+            raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            raw.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
+            group = ("239.74.163.2", PORT)
+            for i in range(100):
+                raw.sendto(b"\xc1garbage %d" % i, group)
+            for i in range(50):
+                raw.sendto(msgpack.packb([1, 2, 3]), group)
+            before = dropped["drops"]
+            malformed = first(health, "malformed datagrams counted",
+                              lambda h: h["component_name"] == "gateway"
+                              and "malformed datagram" in h["reason"], timeout=10.0)
+            check(malformed["drops"] >= before + 150, "%d drops after 150 bad datagrams, %d before"
+                  % (malformed["drops"], before))
+            frame = {"timestamp": time.time(), "arbitration_id": 0x100, "is_extended_id": False,
+                     "is_remote_frame": False, "is_error_frame": False, "channel": None,
+                     "dlc": 8, "data": bytes(8), "is_fd": False, "bitrate_switch": False,
+                     "error_state_indicator": False}
+            raw.sendto(msgpack.packb(frame, use_bin_type=True) + bytes(20000), group)
+            first(health, "an oversized datagram refused",
+                  lambda h: h["component_name"] == "gateway"
+                  and "larger than any frame" in h["reason"], timeout=10.0)
+            raw.close()
         finally:
             health.stop()
         # The --record log is a candump log the gateway itself can replay.

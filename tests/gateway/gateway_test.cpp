@@ -150,6 +150,25 @@ TEST(Gateway, DropsAreCountedPerMessageAndReasonAndReportedPerSecond) {
   EXPECT_EQ(gateway.health(12.2).find("dropped"), std::string::npos) << "a quiet second";
 }
 
+TEST(Gateway, FramesLostOnTheWireAreCountedNotTheNextGoodOneDropped) {
+  BufferBus bus;
+  Gateway gateway(dbc(), shipped(), bus, nullptr,
+                  load_gateway_options(
+                      runtime::ConfigNode::from_string("e2e: {max_delta_counter: 3}", "gw.yaml")));
+  E2eProtector sender;
+  gateway.on_frame(frame_of("IMU_Rates", {}, sender), 1.00);
+  frame_of("IMU_Rates", {}, sender);  // never arrives
+  frame_of("IMU_Rates", {}, sender);  // nor this one
+  gateway.on_frame(frame_of("IMU_Rates", {}, sender), 1.03);
+  std::vector<TopicSample> samples;
+  gateway.take_samples(samples);
+  EXPECT_EQ(samples.size(), 2u);
+  EXPECT_EQ(gateway.drops(), 0u);
+  gateway.health(1.0);
+  EXPECT_NE(gateway.health(2.0).find("lost (E2E counter) in the last second: IMU_Rates x2"),
+            std::string::npos);
+}
+
 TEST(Gateway, AFullQueueDropsWhatDoesNotFit) {
   BufferBus bus;
   GatewayOptions options;
@@ -198,6 +217,25 @@ TEST(Gateway, TransmitsProtectedFramesAndReportsRefusedSends) {
   EXPECT_NE(health.find("failed to send in the last second: ARAS_Warning: no buffer space x1"),
             std::string::npos)
       << health;
+}
+
+}  // namespace
+}  // namespace aras::gateway
+
+namespace aras::gateway {
+namespace {
+
+// A datagram is exactly one python-can frame, or refused with why: never taken in part, never
+// allowed to ask for unbounded memory (the fuzzer's 128 GiB array).
+TEST(UdpMulticastDatagram, OnlyExactlyOneFrameIsAccepted) {
+  CanFrame frame;
+  const char huge_array[] = {'\xdd', '\xff', '\xff', '\xff', '\xff'};
+  EXPECT_NE(decode_udp_multicast_datagram(huge_array, sizeof huge_array, frame), "");
+  const char not_a_map[] = {'\x93', '\x01', '\x02', '\x03'};  // [1, 2, 3]
+  EXPECT_EQ(decode_udp_multicast_datagram(not_a_map, sizeof not_a_map, frame), "not a msgpack map");
+  const char empty_map_and_junk[] = {'\x80', '\x00', '\x00'};
+  EXPECT_EQ(decode_udp_multicast_datagram(empty_map_and_junk, sizeof empty_map_and_junk, frame),
+            "2 bytes after the frame");
 }
 
 }  // namespace

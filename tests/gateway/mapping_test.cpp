@@ -132,7 +132,7 @@ TEST(GatewayMapping, EncodesWarningsWithEnumeratorsAndClamping) {
       {"level", 2.0},     // WARNING_LEVEL_IMMINENT
       {"risk_index", 62.5},
       {"distance_to_event", 48.3},
-      {"time_to_event", 30.0},  // beyond the 12.75 s the signal carries: clamped
+      {"time_to_event", 30.0},  // beyond the 12.7 s the signal carries: clamped
       {"recommended_accel", -3.2}};
   const auto values = [&] {
     std::vector<double> out;
@@ -152,8 +152,18 @@ TEST(GatewayMapping, EncodesWarningsWithEnumeratorsAndClamping) {
   EXPECT_EQ(signals["ARAS_Level"], 2);
   EXPECT_DOUBLE_EQ(signals["ARAS_RiskIndex"], 62.5);
   EXPECT_NEAR(signals["ARAS_DistanceToEvent"], 48.3, 0.05);
-  EXPECT_DOUBLE_EQ(signals["ARAS_TimeToEvent"], 12.75);
+  EXPECT_DOUBLE_EQ(signals["ARAS_TimeToEvent"], 12.7);
   EXPECT_NEAR(signals["ARAS_RecommendedAccel"], -3.2, 0.05);
+  // No event ahead (-1) is the DBC's NoEvent, not "at the hazard" (0 m, 0 s).
+  by_field["distance_to_event"] = -1.0;
+  by_field["time_to_event"] = -1.0;
+  ASSERT_TRUE(encode_transmit(warning, values(), frame, error)) << error;
+  ASSERT_TRUE(decode_message(*warning.message, frame, out));
+  for (const auto& d : out) {
+    if (d.signal->name == "ARAS_DistanceToEvent" || d.signal->name == "ARAS_TimeToEvent") {
+      EXPECT_EQ(d.signal->values.at(d.raw), "NoEvent") << d.signal->name;
+    }
+  }
   // A value no enumerator has (a foreign writer's bytes) is refused, never sent as another one.
   by_field["level"] = 9.0;
   EXPECT_FALSE(encode_transmit(warning, values(), frame, error));

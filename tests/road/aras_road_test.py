@@ -70,10 +70,16 @@ def main(tool, roads):
                  "--step", "1"],
                 ["ahead", "--xodr", curves, "--road", "1", "--s", "5000", "--length", "10",
                  "--step", "1"],
-                ["frob"], ["info", "--xodr", "/nonexistent.xodr"]):
+                ["frob"], ["info", "--xodr", "/nonexistent.xodr"],
+                ["info", "--xodr", "/tmp"], ["info", "--xodr", "/dev/null"],
+                # Unbounded work from one argument (std::length_error or ~300 MB/s before).
+                ["ahead", "--xodr", curves, "--road", "1", "--s", "0", "--length", "1e12",
+                 "--step", "1"],
+                ["sample", "--xodr", curves, "--step", "1e-6"]):
         result = run([tool] + bad)
         check(result.returncode == 2, "%r: exit %d" % (bad, result.returncode))
-        check(result.stderr.startswith("aras-road: "), "%r: %r" % (bad, result.stderr))
+        check(result.stderr.startswith("aras-road: ") and len(result.stderr.splitlines()) == 1,
+              "%r: %r" % (bad, result.stderr))
 
 
 if __name__ == "__main__":

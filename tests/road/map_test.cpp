@@ -45,7 +45,7 @@ TEST(Parser, MalformedInputNamesRoadAndElement) {
             "test.xodr: road 7: planView geometry 0: geometry: unknown shape 'clothoid'");
   EXPECT_EQ(error_of(road_xml("<arc curvature=\"nan\"/>", kOneLane)),
             "test.xodr: road 7: planView geometry 0: arc: attribute 'curvature' = 'nan' is not a "
-            "finite number");
+            "finite decimal number");
   EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"-5\" id=\"7\"")),
             "test.xodr: road 7: road: length must be positive");
   EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\"",
@@ -55,6 +55,55 @@ TEST(Parser, MalformedInputNamesRoadAndElement) {
   EXPECT_NE(error_of("<OpenDRIVE><header/><road"), "");
   EXPECT_EQ(error_of("<?xml version=\"1.0\"?><nothing/>"), "test.xodr: no OpenDRIVE element");
   EXPECT_THROW(load_opendrive("/nonexistent.xodr"), MapError);
+}
+
+// Maps that parsed but described no drivable road (sampled as 0, 0 or nan, planned "ok" and
+// IMMINENT) are refused with the road and element named.
+TEST(Parser, InconsistentRoadsAreRefused) {
+  const auto geometry = [](const std::string& attributes) {
+    return "<?xml version=\"1.0\"?><OpenDRIVE><header/><road length=\"100\" id=\"7\" "
+           "junction=\"-1\"><planView><geometry " +
+           attributes + "><line/></geometry></planView><lanes>" + kOneLane +
+           "</lanes></road></OpenDRIVE>";
+  };
+  EXPECT_EQ(error_of(geometry("s=\"0\" x=\"0\" y=\"0\" hdg=\"0\" length=\"0\"")),
+            "test.xodr: road 7: planView: its geometries cover s = 0..0, not the road's 0..100");
+  EXPECT_EQ(error_of(geometry("s=\"150\" x=\"0\" y=\"0\" hdg=\"0\" length=\"100\"")),
+            "test.xodr: road 7: planView geometry 0: starts at s = 150, beyond the road's length "
+            "100");
+  EXPECT_EQ(error_of(road_xml("<line/>",
+                              "<laneSection s=\"0\"><right><lane id=\"-1\" "
+                              "type=\"driving\"><width sOffset=\"0\" a=\"3.5\" b=\"0\" "
+                              "c=\"0\" d=\"0\"/></lane></right></laneSection>"
+                              "<laneSection s=\"120\"><right><lane id=\"-1\" "
+                              "type=\"driving\"><width sOffset=\"0\" a=\"3.5\" b=\"0\" "
+                              "c=\"0\" d=\"0\"/></lane></right></laneSection>")),
+            "test.xodr: road 7: laneSection 1: starts at s = 120, outside the road's 0..100");
+  std::string negative = kOneLane;
+  negative.replace(negative.find("a=\"3.5\""), 7, "a=\"-3.5\"");
+  EXPECT_EQ(error_of(road_xml("<line/>", negative)),
+            "test.xodr: road 7: laneSection 0: lane -1: width -3.5 m at s = 0");
+  std::string narrowing = kOneLane;
+  narrowing.replace(narrowing.find("b=\"0\""), 5, "b=\"-0.05\"");  // 3.5 m to -1.5 m at 100 m
+  EXPECT_NE(error_of(road_xml("<line/>", narrowing)).find("lane -1: width -"), std::string::npos);
+  std::string wide = kOneLane;
+  wide.replace(wide.find("a=\"3.5\""), 7, "a=\"1e300\"");
+  EXPECT_NE(error_of(road_xml("<line/>", wide)).find("implausible coefficient"), std::string::npos);
+  EXPECT_EQ(error_of(road_xml("<arc curvature=\"1e300\"/>", kOneLane)),
+            "test.xodr: road 7: planView geometry 0: arc: curvature 1e+300 is tighter than a 0.1 m "
+            "radius");
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"0x64\" id=\"7\" junction=\"-1\"")),
+            "test.xodr: road 7: road: attribute 'length' = '0x64' is not a finite decimal number");
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"1e-320\" id=\"7\" junction=\"-1\"")),
+            "test.xodr: road 7: road: length 9.99989e-321 m is no road");
+  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\" junction=\"5\"")),
+            "test.xodr: road 7: junction '5' does not exist");
+  const std::string one = road_xml("<line/>", kOneLane);
+  const std::string road =
+      one.substr(one.find("<road "), one.find("</OpenDRIVE>") - one.find("<road "));
+  std::string twice = one;
+  twice.insert(twice.find("</OpenDRIVE>"), road);
+  EXPECT_EQ(error_of(twice), "test.xodr: road id 7 twice");
 }
 
 TEST(Parser, SpeedUnitsAndRule) {

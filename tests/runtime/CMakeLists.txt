@@ -79,6 +79,21 @@ set_tests_properties(runtime.two_writers_of_one_instance_are_a_fault PROPERTIES 
 add_executable(cli_unit_tests cli_test.cpp)
 target_link_libraries(cli_unit_tests PRIVATE aras_config GTest::gtest_main aras_warnings)
 gtest_discover_tests(cli_unit_tests TEST_PREFIX cli.)
+# A killed writer of one instance of a keyed topic is named by its readers, on the bus.
+add_test(NAME runtime.a_lost_instance_writer_is_named_by_readers
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/silent_instance_test.py
+                 $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-topic>)
+set_tests_properties(runtime.a_lost_instance_writer_is_named_by_readers PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "ARAS_DOMAIN_ID=28")
+
+# Shared memory of SIGKILLed participants is reclaimed when a node starts. Alone: another test's
+# kill during the run would leave files this one did not expect.
+add_test(NAME runtime.shared_memory_of_killed_nodes_is_reclaimed
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/shm_cleanup_test.py
+                 $<TARGET_FILE:bus_probe>)
+set_tests_properties(runtime.shared_memory_of_killed_nodes_is_reclaimed PROPERTIES TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT "ARAS_DOMAIN_ID=27")
+
 add_test(NAME runtime.cli_of_every_program
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                  $<TARGET_FILE:aras-topic> $<TARGET_FILE:aras-road> $<TARGET_FILE:aras-road-node>

@@ -1,14 +1,17 @@
 // Test helper process for the runtime's multi-process tests, built on the real node runtime:
 //   bus_probe pub [--rate HZ] [--config FILE]   publishes aras/sensor/imu at HZ
-//   bus_probe sub [--config FILE]               subscribes to aras/sensor/imu and prints one JSON
-//                                               line per freshness change of that input
+//   bus_probe sub [--warnings] [--config FILE]  subscribes to aras/sensor/imu (or aras/warning)
+//                                               and prints one JSON line per freshness change
+//   bus_probe warn --function NAME              publishes NAME's instance of aras/warning, 10 Hz
 // Both exit 2 with a one-line error on a bad configuration, before joining the bus.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "aras/msg/sensorPubSubTypes.h"
+#include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/cli.hpp"
+#include "aras/runtime/json.hpp"
 #include "aras/runtime/node.hpp"
 
 namespace {
@@ -17,14 +20,37 @@ using aras::runtime::ConfigNode;
 using aras::runtime::InputStatus;
 using aras::runtime::Node;
 
-int run(const std::string& mode, double rate, const std::string& config_file) {
-  const ConfigNode config = config_file.empty() ? ConfigNode::from_string("", "(defaults)")
-                                                : ConfigNode::load_file(config_file);
-  auto options = aras::runtime::load_node_options(config, "probe_" + mode);
+struct Arguments {
+  std::string mode;
+  double rate = 100.0;  // [Hz]
+  std::string config_file;
+  bool warnings = false;
+  std::string function;  // an ArasFunction enumerator
+};
+
+int run(const Arguments& args) {
+  const std::string& mode = args.mode;
+  const ConfigNode config = args.config_file.empty() ? ConfigNode::from_string("", "(defaults)")
+                                                     : ConfigNode::load_file(args.config_file);
+  // One component per function: two warn probes are two writers of two instances.
+  auto options = aras::runtime::load_node_options(
+      config, "probe_" + mode + (args.function.empty() ? "" : "_" + args.function));
   config.finish();
+  const double rate = args.rate;
 
   Node node(options);
-  if (mode == "pub") {
+  aras::msg::Warning warning;
+  if (mode == "warn") {
+    bool known = false;
+    for (int f = 0; f <= static_cast<int>(aras::msg::ARAS_FUNCTION_LANE_CHANGE_SUPPORT); ++f) {
+      warning.function(static_cast<aras::msg::ArasFunction>(f));
+      known = known || aras::bus::instance_of(warning) == args.function;
+      if (known) break;
+    }
+    if (!known) throw aras::runtime::UserError("--function: no ArasFunction " + args.function);
+    auto& writer = node.advertise(aras::bus::kWarning);
+    node.every(0.1, [&] { writer.publish(warning); });
+  } else if (mode == "pub") {
     auto& imu = node.advertise(aras::bus::kImu);
     aras::msg::Imu sample;
     sample.rates_valid(true);
@@ -37,15 +63,19 @@ int run(const std::string& mode, double rate, const std::string& config_file) {
       imu.publish(sample);
     });
   } else {
-    node.subscribe(aras::bus::kImu, nullptr);
+    if (args.warnings) {
+      node.subscribe(aras::bus::kWarning, nullptr);
+    } else {
+      node.subscribe(aras::bus::kImu, nullptr);
+    }
     node.on_input_change([](const InputStatus& status) {
-      std::printf(
-          "{\"event\":\"input\",\"stamp_ns\":%llu,\"topic\":\"%s\",\"received\":%s,"
-          "\"stale\":%s,\"reason\":\"%s\",\"age\":%.6f,\"writers\":%u,\"samples\":%llu}\n",
-          static_cast<unsigned long long>(aras::runtime::monotonic_ns()), status.topic.c_str(),
-          status.received ? "true" : "false", status.stale ? "true" : "false",
-          status.reason.c_str(), status.age, status.writers,
-          static_cast<unsigned long long>(status.samples));
+      const aras::runtime::Json event = {
+          {"event", "input"},          {"stamp_ns", aras::runtime::monotonic_ns()},
+          {"topic", status.topic},     {"received", status.received},
+          {"stale", status.stale},     {"reason", status.reason},
+          {"age", status.age},         {"writers", status.writers},
+          {"samples", status.samples}, {"silent_instances", status.silent_instances}};
+      std::printf("%s\n", aras::runtime::dump_json(event).c_str());
       std::fflush(stdout);
     });
   }
@@ -60,15 +90,22 @@ int run(const std::string& mode, double rate, const std::string& config_file) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double rate = 100.0;  // [Hz]
-  std::string config_file;
-  const auto app =
-      aras::runtime::make_cli("bus_probe", "usage: bus_probe pub|sub [--rate HZ] [--config FILE]");
-  app->add_option("--config", config_file, "a node: section (default: none)")->type_name("FILE");
+  Arguments args;
+  const auto app = aras::runtime::make_cli(
+      "bus_probe",
+      "usage: bus_probe pub|sub|warn [--rate HZ] [--warnings] [--function NAME] [--config FILE]");
+  app->add_option("--config", args.config_file, "a node: section (default: none)")
+      ->type_name("FILE");
   CLI::App* pub = app->add_subcommand("pub", "publish aras/sensor/imu");
-  pub->add_option("--rate", rate, "[Hz]")->type_name("HZ")->check(aras::runtime::positive());
-  app->add_subcommand("sub", "print the freshness changes of aras/sensor/imu");
+  pub->add_option("--rate", args.rate, "[Hz]")->type_name("HZ")->check(aras::runtime::positive());
+  CLI::App* sub = app->add_subcommand("sub", "print the freshness changes of aras/sensor/imu");
+  sub->add_flag("--warnings", args.warnings, "of aras/warning instead");
+  CLI::App* warn = app->add_subcommand("warn", "publish an instance of aras/warning");
+  warn->add_option("--function", args.function, "its ArasFunction enumerator")
+      ->type_name("NAME")
+      ->required();
   return aras::runtime::run_cli(*app, argc, argv, [&] {
-    return run(app->get_subcommands().front()->get_name(), rate, config_file);
+    args.mode = app->get_subcommands().front()->get_name();
+    return run(args);
   });
 }

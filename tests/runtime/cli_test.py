@@ -15,9 +15,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import check  # noqa: E402
 
 
-def run(args):
+def run(args, env=None):
+    merged = dict(os.environ)
+    merged.update(env or {})
     return subprocess.run(args, capture_output=True, text=True, timeout=30,
-                          stdin=subprocess.DEVNULL)
+                          stdin=subprocess.DEVNULL, env=merged)
 
 
 def expect_help(program, args, mentions=()):
@@ -31,9 +33,9 @@ def expect_help(program, args, mentions=()):
         check(word in result.stdout, "%s %r: the usage does not mention %s" % (name, args, word))
 
 
-def expect_error(program, args, names):
+def expect_error(program, args, names, env=None):
     """Exit 2 and one line on stderr that starts with the program's name and contains `names`."""
-    result = run(program + args)
+    result = run(program + args, env)
     name = os.path.basename(program[0])
     check(result.returncode == 2, "%s %r: exit %d, expected 2 (stderr %r)"
           % (name, args, result.returncode, result.stderr))
@@ -85,6 +87,16 @@ def main(topic, road, road_node, gateway, clock, probe, rider, cw, speed_alert, 
     expect_error([road], ["sample", "--xodr", "x.xodr", "--step", "1", "--lane", "0"], "--lane")
     expect_error([clock], ["--step", "20"], "--step: 20 is out of range [1e-06, 10]")
     expect_error([road_node], ["--config", "/nonexistent.yaml"], "/nonexistent.yaml")
+    # The environment of every program that joins the bus is judged alike: exit 2, one line
+    # naming the variable (a bad ARAS_DOMAIN_ID was exit 1 in one tool and 2 in another).
+    for program, start in (([road_node], []), ([cw], []), ([speed_alert], []), ([clock], []),
+                           ([probe], ["sub"]), ([rider], []), ([topic], ["list"])):
+        expect_error(program, start, "ARAS_DOMAIN_ID", env={"ARAS_DOMAIN_ID": "abc"})
+        expect_error(program, start, "ARAS_DOMAIN_ID", env={"ARAS_DOMAIN_ID": "233"})
+    for program, start in (([road_node], []), ([cw], []), ([speed_alert], []), ([clock], [])):
+        line = expect_error(program, start, "ARAS_DDS_PROFILES",
+                            env={"ARAS_DDS_PROFILES": "/nonexistent/profiles.xml"})
+        check("/nonexistent/profiles.xml: cannot open" in line, line)
     expect_error([plan], ["--road", "x.xodr", "--s0", "0"], "--speed")
     expect_error([plan], ["--road", "x.xodr", "--s0", "0", "--speed", "-3"], "--speed")
     expect_error([plan], ["--road", "x.xodr", "--s0", "0", "--speed", "9", "--step", "2"],

@@ -40,6 +40,15 @@ TEST(Config, MissingFileNamesTheFile) {
             "/dev/null: is not a regular file (a configuration file)");
 }
 
+TEST(Config, ADuplicatedKeyIsNamedWithBothLines) {
+  EXPECT_EQ(error_of([] { ConfigNode::from_string("rate: 10\nother: 1\nrate: 20\n", "cw.yaml"); }),
+            "cw.yaml:3: rate: given twice (first on line 1)");
+  EXPECT_EQ(error_of([] {
+              ConfigNode::from_string("planner:\n  nodes: 101\n  nodes: 201\n", "cw.yaml");
+            }),
+            "cw.yaml:3: planner.nodes: given twice (first on line 2)");
+}
+
 TEST(Config, SyntaxErrorNamesFileAndLine) {
   const std::string error =
       error_of([] { ConfigNode::from_string("a: 1\nb: [1, 2\n", "bad.yaml"); });

@@ -32,6 +32,21 @@ TEST(InputMonitor, DeadlineMissMakesStaleUntilNextSample) {
   EXPECT_EQ(monitor.status(kSecond + 41'000'000).samples, 2u);
 }
 
+// A keyed topic's DDS deadline misses are those of one instance (a function gone): they are
+// counted, but the topic is fresh while any instance arrives within the deadline.
+TEST(InputMonitor, JudgedByAgeDdsDeadlineEventsAreOnlyCounted) {
+  InputMonitor monitor("aras/warning", 0, 2.0, 0.3);
+  monitor.on_writers(2);
+  monitor.on_sample(kSecond);
+  monitor.on_deadline_missed(1);
+  const InputStatus one_silent = monitor.status(kSecond + 100'000'000);
+  EXPECT_FALSE(one_silent.stale) << one_silent.reason;
+  EXPECT_EQ(one_silent.deadline_misses, 1u);
+  const InputStatus all_silent = monitor.status(kSecond + 400'000'000);
+  EXPECT_TRUE(all_silent.stale);
+  EXPECT_EQ(all_silent.reason, "deadline missed: no sample within 0.300 s");
+}
+
 TEST(InputMonitor, WriterLossIsStaleEvenWithoutDeadline) {
   InputMonitor monitor("aras/health", 0, 2.0);
   monitor.on_writers(1);
@@ -43,9 +58,9 @@ TEST(InputMonitor, WriterLossIsStaleEvenWithoutDeadline) {
 }
 
 TEST(AssessHealth, StaleInputDegradesAndAwaitingInputIsStarting) {
-  InputStatus fresh{"a", true, false, 0.0, 1, 0, 1, false, ""};
-  InputStatus awaiting{"b", false, false, 0.5, 0, 0, 0, false, "awaiting first sample"};
-  InputStatus stale{"c", true, true, 0.5, 1, 1, 0, false, "writer lost"};
+  InputStatus fresh{"a", true, false, 0.0, 1, 0, 1, false, "", {}};
+  InputStatus awaiting{"b", false, false, 0.5, 0, 0, 0, false, "awaiting first sample", {}};
+  InputStatus stale{"c", true, true, 0.5, 1, 1, 0, false, "writer lost", {}};
   EXPECT_EQ(assess_health(HealthState::kOk, "", {fresh}).state, HealthState::kOk);
   EXPECT_EQ(assess_health(HealthState::kOk, "", {fresh, awaiting}).state, HealthState::kStarting);
   const HealthReport degraded = assess_health(HealthState::kOk, "", {fresh, awaiting, stale});

@@ -100,11 +100,22 @@ def bad_config_exits_before_bus(probe):
                   "%s: expected one line naming %s and '%s', got %r" % (name, path, expected, errors))
         missing = Process([probe, "sub", "--config", os.path.join(tmp, "absent.yaml")])
         check(missing.wait(10) == 2, "a missing config file must exit 2")
+        # A file the user names that cannot be read is the user's mistake: exit 2, naming the
+        # variable or key that named it (it was exit 1, naming neither).
         profiles = Process([probe, "sub"], env={"ARAS_DDS_PROFILES": "/nonexistent.xml"})
-        check(profiles.wait(10) == 1, "a missing DDS profile file must fail")
+        check(profiles.wait(10) == 2, "a missing DDS profile file is exit 2")
         time.sleep(0.1)
-        check(any("/nonexistent.xml" in line for line in profiles.stderr_lines),
-              "the profile error must name the file: %r" % profiles.stderr_lines)
+        check(any("ARAS_DDS_PROFILES: /nonexistent.xml: cannot open" in line
+                  for line in profiles.stderr_lines),
+              "the profile error must name the variable and the file: %r" % profiles.stderr_lines)
+        with open(path, "w") as out:
+            out.write("node:\n  dds_profiles: /nonexistent.xml\n")
+        keyed = Process([probe, "sub", "--config", path])
+        check(keyed.wait(10) == 2, "a missing DDS profile file is exit 2")
+        time.sleep(0.1)
+        check(any(path + ": node.dds_profiles: /nonexistent.xml: cannot open" in line
+                  for line in keyed.stderr_lines),
+              "the error names the file and key: %r" % keyed.stderr_lines)
 
 
 def startup_timeout(probe):

@@ -142,9 +142,11 @@ TEST_F(QosProfiles, MissingProfileFileIsAClearError) {
   options.dds_topic_profiles_file = ARAS_TOPIC_PROFILES_FILE;
   try {
     create_participant(options);
-    FAIL() << "expected NodeError";
-  } catch (const NodeError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/profiles.xml: cannot load Fast DDS XML profiles");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/profiles.xml: cannot open: No such file or directory (Fast DDS XML "
+                 "profiles)");
   }
 }
 

@@ -51,6 +51,11 @@ struct Arguments {
   bool json = false;
 };
 
+// Bounds, so that one argument cannot ask for unbounded work.
+constexpr double kMaxApproach = 100'000.0;  // [m]
+constexpr double kMinStep = 0.1;            // [m]
+constexpr double kMaxPlans = 100'000;       // --approach / --step [-]
+
 std::unique_ptr<CLI::App> command_line(Arguments& a) {
   using aras::runtime::any_number;
   using aras::runtime::positive;
@@ -85,10 +90,10 @@ std::unique_ptr<CLI::App> command_line(Arguments& a) {
   CLI::Option* approach =
       app->add_option("--approach", a.approach, "plan every --step metres over D metres [m]")
           ->type_name("D")
-          ->check(positive());
+          ->check(aras::runtime::number_in(0.1, kMaxApproach));
   CLI::Option* step = app->add_option("--step", a.step, "distance between plans [m]")
                           ->type_name("M")
-                          ->check(positive());
+                          ->check(aras::runtime::number_in(kMinStep, 1000.0));
   approach->needs(step);
   step->needs(approach);
   aras::runtime::add_config_option(*app, a.config, "cw/cw.yaml");
@@ -158,6 +163,10 @@ Json stats(const std::vector<double>& values) {
 }
 
 int run(const Arguments& args) {
+  if (args.approach && *args.approach / *args.step > kMaxPlans) {
+    throw aras::runtime::UserError("--approach / --step: over " +
+                                   std::to_string(static_cast<long long>(kMaxPlans)) + " plans");
+  }
   const aras::road::Map map = aras::road::load_opendrive(args.road_file);
   const aras::road::Road& road =
       args.road_id ? *[&] {
@@ -176,6 +185,13 @@ int run(const Arguments& args) {
   aras::cw::CwOptions options = aras::cw::load_cw_options(config, dir + "profiles");
   config.skip("node");
   config.finish();
+  const aras::cw::PlannerOptions& limits = options.planner;
+  if (args.speed < limits.min_speed || args.speed > limits.max_speed) {
+    throw aras::runtime::UserError(
+        "--speed: " + std::to_string(args.speed) + " m/s is outside the planner's range [" +
+        std::to_string(limits.min_speed) + ", " + std::to_string(limits.max_speed) + "] (" +
+        args.config + ": planner.min_speed, max_speed)");
+  }
   if (args.profile) options.rider = aras::cw::load_rider_profile(*args.profile, dir + "profiles");
   if (options.rider.ax_brake_max > options.friction.ax_max ||
       options.rider.ay_max > options.friction.ay_max) {

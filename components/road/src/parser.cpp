@@ -1,11 +1,15 @@
 // OpenDRIVE XML to Map (pugixml). Every required attribute is checked and every number must be
 // finite, so that malformed files fail here with the road and element named, never later.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <pugixml.hpp>
+#include <set>
 #include <sstream>
 
 #include "aras/road/map.hpp"
@@ -15,8 +19,21 @@ namespace aras::road {
 
 namespace {
 
-constexpr double kMaxLength = 1e6;      // longest plausible road or geometry [m]
-constexpr double kMaxCoordinate = 1e8;  // farthest plausible map coordinate [m]
+constexpr double kMaxLength = 1e6;       // longest plausible road or geometry [m]
+constexpr double kMinLength = 1e-3;      // shortest road that is one [m]
+constexpr double kMaxCoordinate = 1e8;   // farthest plausible map coordinate [m]
+constexpr double kMaxCurvature = 10.0;   // a radius of 0.1 m [1/m]
+constexpr double kMaxCoefficient = 1e9;  // of any polynomial [m, 1, 1/m, 1/m^2]
+constexpr double kMaxLaneWidth = 100.0;  // [m]
+// Lane widths and the plan view's coverage of the road may be this far off: exporters round.
+constexpr double kTolerance = 0.01;  // [m]
+
+// A number in an error message: "1e+300", "0.025", "100".
+std::string shown(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 // Where we are in the file, for messages: "file: road 12: planView geometry 3".
 struct Context {
@@ -31,6 +48,13 @@ double number(const Context& ctx, const pugi::xml_node& node, const char* name) 
   const pugi::xml_attribute attribute = node.attribute(name);
   if (!attribute) ctx.fail(std::string(node.name()) + ": missing attribute '" + name + "'");
   const char* text = attribute.value();
+  // Decimal only: strtod also reads hexadecimal ("0x64" as 100), "inf" and "nan".
+  for (const char* c = text; *c != '\0'; ++c) {
+    if (!std::isdigit(static_cast<unsigned char>(*c)) && std::strchr("+-.eE \t", *c) == nullptr) {
+      ctx.fail(std::string(node.name()) + ": attribute '" + name + "' = '" + text +
+               "' is not a finite decimal number");
+    }
+  }
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text, &end);
@@ -68,6 +92,11 @@ Cubic cubic(const Context& ctx, const pugi::xml_node& node, const char* s_name) 
   c.b = number(ctx, node, "b");
   c.c = number(ctx, node, "c");
   c.d = number(ctx, node, "d");
+  for (const double coefficient : {c.a, c.b, c.c, c.d}) {
+    if (std::abs(coefficient) > kMaxCoefficient) {
+      ctx.fail(std::string(node.name()) + ": implausible coefficient " + shown(coefficient));
+    }
+  }
   return c;
 }
 
@@ -158,7 +187,63 @@ Geometry geometry(const Context& ctx, const pugi::xml_node& node) {
   } else {
     ctx.fail("geometry: unknown shape '" + kind + "'");
   }
+  for (const double curvature : {g.curvature, g.curv_start, g.curv_end}) {
+    if (std::abs(curvature) > kMaxCurvature) {
+      ctx.fail(kind + ": curvature " + shown(curvature) + " is tighter than a " +
+               shown(1.0 / kMaxCurvature) + " m radius");
+    }
+  }
+  for (const Cubic* c : {&g.u, &g.v}) {
+    for (const double coefficient : {c->a, c->b, c->c, c->d}) {
+      if (std::abs(coefficient) > kMaxCoefficient)
+        ctx.fail(kind + ": implausible coefficient " + shown(coefficient));
+    }
+  }
   return g;
+}
+
+// What the road's elements must agree on: the plan view covers [0, length], lane sections start
+// inside the road, and lane widths are neither negative nor implausible anywhere.
+void check_road(const Context& ctx, const Road& r) {
+  for (std::size_t i = 0; i < r.plan_view.size(); ++i) {
+    if (r.plan_view[i].s > r.length + kTolerance) {
+      ctx.fail("planView geometry " + std::to_string(i) + ": starts at s = " +
+               shown(r.plan_view[i].s) + ", beyond the road's length " + shown(r.length));
+    }
+  }
+  const Geometry& first = r.plan_view.front();
+  const Geometry& last = r.plan_view.back();
+  if (std::abs(first.s) > kTolerance || last.s + last.length < r.length - kTolerance) {
+    ctx.fail("planView: its geometries cover s = " + shown(first.s) + ".." +
+             shown(last.s + last.length) + ", not the road's 0.." + shown(r.length));
+  }
+  for (std::size_t k = 0; k < r.sections.size(); ++k) {
+    const LaneSection& section = r.sections[k];
+    const std::string where = "laneSection " + std::to_string(k);
+    if (section.s < -kTolerance || section.s > r.length - kMinLength) {
+      ctx.fail(where + ": starts at s = " + shown(section.s) + ", outside the road's 0.." +
+               shown(r.length));
+    }
+    const double end = k + 1 < r.sections.size() ? r.sections[k + 1].s : r.length;
+    for (const auto* side : {&section.left, &section.right}) {
+      for (const Lane& lane : *side) {
+        for (std::size_t w = 0; w < lane.widths.size(); ++w) {
+          const Cubic& width = lane.widths[w];
+          const double from = width.s0;
+          const double to = w + 1 < lane.widths.size() ? lane.widths[w + 1].s0 : end - section.s;
+          // The cubic between its records, sampled finely enough for a lane's shape.
+          for (int i = 0; i <= 16; ++i) {
+            const double ds = (to - from) * i / 16.0;
+            const double value = width.a + ds * (width.b + ds * (width.c + ds * width.d));
+            if (value < -kTolerance || value > kMaxLaneWidth) {
+              ctx.fail(where + ": lane " + std::to_string(lane.id) + ": width " + shown(value) +
+                       " m at s = " + shown(section.s + from + ds));
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 Lane lane(const Context& ctx, const pugi::xml_node& node) {
@@ -192,6 +277,7 @@ Road road(const Context& file, const pugi::xml_node& node) {
   r.name = node.attribute("name").as_string();
   r.length = number(ctx, node, "length");
   if (r.length <= 0.0) ctx.fail("road: length must be positive");
+  if (r.length < kMinLength) ctx.fail("road: length " + shown(r.length) + " m is no road");
   // Beyond this, steps along s no longer change s in double precision.
   if (r.length > kMaxLength) ctx.fail("road: implausible length " + std::to_string(r.length));
   r.junction = node.attribute("junction").as_string("-1");
@@ -253,6 +339,7 @@ Road road(const Context& file, const pugi::xml_node& node) {
   if (r.sections.empty()) ctx.fail("lanes: no laneSection");
   std::stable_sort(r.sections.begin(), r.sections.end(),
                    [](const LaneSection& a, const LaneSection& b) { return a.s < b.s; });
+  check_road(ctx, r);
   return r;
 }
 
@@ -280,7 +367,18 @@ Junction junction(const Context& file, const pugi::xml_node& node) {
 }
 
 void check_links(const Map& map, const std::string& origin) {
+  std::set<std::string> road_ids, junction_ids;
   for (const Road& r : map.roads) {
+    if (!road_ids.insert(r.id).second) throw MapError(origin + ": road id " + r.id + " twice");
+  }
+  for (const Junction& j : map.junctions) {
+    if (!junction_ids.insert(j.id).second)
+      throw MapError(origin + ": junction id " + j.id + " twice");
+  }
+  for (const Road& r : map.roads) {
+    if (r.junction != "-1" && map.find_junction(r.junction) == nullptr) {
+      throw MapError(origin + ": road " + r.id + ": junction '" + r.junction + "' does not exist");
+    }
     for (const auto* link : {&r.predecessor, &r.successor}) {
       const char* which = link == &r.predecessor ? "predecessor" : "successor";
       if (link->element == RoadLink::Element::kRoad && map.find_road(link->id) == nullptr) {

@@ -26,6 +26,10 @@ constexpr const char* kUsage =
     "       aras-road sample --xodr FILE [--road ID] --step M [--lane ID]\n"
     "       aras-road ahead --xodr FILE --road ID --s S [--lane ID] --length L --step M";
 
+constexpr double kMaxLength = 100'000.0;    // the longest road ahead asked for [m]
+constexpr double kMinStep = 0.01;           // the finest spacing [m]
+constexpr double kMaxSamples = 10'000'000;  // per road sampled [-]
+
 struct Arguments {
   std::string command;
   std::string xodr;
@@ -121,6 +125,11 @@ int run_info(const Map& map, const std::string& file) {
 }
 
 void sample_road(const Road& road, double step, const std::optional<int>& lane) {
+  if (road.length / step > kMaxSamples) {
+    throw aras::runtime::UserError(
+        "--step: road " + road.id + " of " + std::to_string(road.length) + " m would be over " +
+        std::to_string(static_cast<long long>(kMaxSamples)) + " samples; use a larger step");
+  }
   std::vector<double> stations;
   for (int i = 0; i * step < road.length - 1e-9; ++i) stations.push_back(i * step);
   stations.push_back(road.length);
@@ -219,15 +228,16 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->required()
       ->check(aras::runtime::any_number());
+  // Bounded, so that one argument cannot ask for unbounded work or memory.
   ahead->add_option("--length", args.length, "how far ahead [m]")
       ->type_name("L")
       ->required()
-      ->check(aras::runtime::positive());
+      ->check(aras::runtime::number_in(1e-3, kMaxLength));
   for (CLI::App* command : {sample, ahead}) {
     command->add_option("--step", args.step, "sample spacing [m]")
         ->type_name("M")
         ->required()
-        ->check(aras::runtime::positive());
+        ->check(aras::runtime::number_in(kMinStep, 1000.0));
   }
   sample->add_option("--lane", args.lane, "a lane's centre line (default: the reference line)");
   ahead->add_option("--lane", args.lane, "the driven lane (default: the right-hand driving lane)");

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "aras/runtime/files.hpp"
@@ -12,6 +13,29 @@
 
 namespace aras::runtime {
 namespace {
+
+// YAML parsers keep the first of two equal keys and drop the second without a word: the value a
+// user edited may be the one ignored.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path,
+                           const std::string& origin) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", origin);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const std::string where = path.empty() ? key : path + "." + key;
+    const int line = entry.first.Mark().line + 1;
+    if (const auto [first, fresh] = lines.emplace(key, line); !fresh) {
+      throw ConfigError(origin + ":" + std::to_string(line) + ": " + where +
+                        ": given twice (first on line " + std::to_string(first->second) + ")");
+    }
+    refuse_duplicate_keys(entry.second, where, origin);
+  }
+}
 
 std::string format_range(double min, double max) {
   std::ostringstream out;
@@ -44,6 +68,7 @@ ConfigNode ConfigNode::from_string(const std::string& text, const std::string& o
   }
   if (shared->root.IsNull()) shared->root = YAML::Node(YAML::NodeType::Map);
   if (!shared->root.IsMap()) throw ConfigError(origin + ": top level must be a mapping");
+  refuse_duplicate_keys(shared->root, "", origin);
   YAML::Node root = shared->root;
   return ConfigNode(std::move(shared), root, "");
 }

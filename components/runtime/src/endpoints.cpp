@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "aras/runtime/bus.hpp"
+
 namespace aras::runtime {
 
 namespace dds = eprosima::fastdds::dds;
@@ -65,6 +67,16 @@ bool SubscriptionBase::process() {
 std::string SubscriptionBase::why_stale() const {
   const InputStatus now = status();
   return now.stale ? now.reason : std::string();
+}
+
+std::vector<std::string> SubscriptionBase::silent_instances() const {
+  std::vector<std::string> silent;
+  const TopicInfo* info = find_bus_topic(topic());
+  if (info == nullptr || info->key.empty() || info->deadline <= 0.0) return silent;
+  for (const auto& instance : instances()) {
+    if (instance.age > info->deadline) silent.push_back(instance.instance);
+  }
+  return silent;
 }
 
 void SubscriptionBase::accepted(const std::string& instance, const std::string& writer_id,

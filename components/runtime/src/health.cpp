@@ -60,7 +60,7 @@ InputStatus InputMonitor::status(std::uint64_t now_ns) const {
   } else if (had_writer_ && out.writers == 0) {
     out.stale = true;
     out.reason = "writer lost";
-  } else if (missed_since_sample_) {
+  } else if (missed_since_sample_ && deadline_ <= 0.0) {
     out.stale = true;
     out.reason = "deadline missed";
   } else if (deadline_ > 0.0 && out.age > deadline_) {

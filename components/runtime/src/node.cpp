@@ -178,6 +178,10 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   subscription->attach(reader);
 }
 
+double Node::judged_deadline(const TopicInfo& topic) const {
+  return clock_.simulated() || !topic.key.empty() ? topic.deadline : 0.0;
+}
+
 double Node::liveness_window(const TopicInfo& topic) {
   const double period = topic.rate_hz > 0.0 ? 1.0 / topic.rate_hz : 1.0;
   return std::max(topic.deadline, 2.5 * period);
@@ -286,9 +290,11 @@ void Node::assess_inputs() {
   bool changed = false;
   for (std::size_t i = 0; i < subscriptions_.size(); ++i) {
     InputStatus status = subscriptions_[i]->monitor().status(now);
+    status.silent_instances = subscriptions_[i]->silent_instances();
     InputStatus& last = last_inputs_[i];
     const bool differs = status.stale != last.stale || status.reason != last.reason ||
-                         status.received != last.received || status.writers != last.writers;
+                         status.received != last.received || status.writers != last.writers ||
+                         status.silent_instances != last.silent_instances;
     last = std::move(status);
     if (differs) {
       changed = true;
@@ -348,6 +354,7 @@ void Node::publish_health(bool force) {
     out.samples(in.samples);
     out.deadline_misses(in.deadline_misses);
     out.writers(in.writers);
+    out.silent_instances(in.silent_instances);
   }
   health_->publisher->publish(sample);
   health_->last = std::move(report);

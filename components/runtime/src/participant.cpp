@@ -6,10 +6,14 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <mutex>
+#include <optional>
 
 #include "aras/msg/register_all_types.hpp"
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/log.hpp"
+#include "aras/runtime/numbers.hpp"
 #include "aras/runtime/paths.hpp"
+#include "aras/runtime/shared_memory.hpp"
 
 namespace aras::runtime {
 
@@ -50,8 +54,6 @@ void route_fast_dds_log() {
   });
 }
 
-bool file_exists(const std::string& path) { return access(path.c_str(), R_OK) == 0; }
-
 }  // namespace
 
 std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
@@ -65,13 +67,21 @@ NodeOptions load_node_options(const ConfigNode& config, const std::string& compo
   options.component = component;
   options.dds_profiles_file = default_dds_profiles_file();
   options.dds_topic_profiles_file = default_dds_topic_profiles_file();
+  // Where each profile file was named, for the error when it cannot be read.
+  std::string profiles_from = "the default dds_profiles";
+  std::string topic_profiles_from = "the default dds_topic_profiles";
+  std::string participant_profiles_from;
   if (config.has("node")) {
     const ConfigNode node = config.child("node");
-    options.dds_profiles_file = node.text_or("dds_profiles", options.dds_profiles_file);
-    options.dds_topic_profiles_file =
-        node.text_or("dds_topic_profiles", options.dds_topic_profiles_file);
-    options.participant_profiles_file =
-        node.text_or("dds_participant_profiles", options.participant_profiles_file);
+    const auto file_option = [&](const char* key, std::string& file, std::string& from) {
+      if (!node.has(key)) return;
+      file = node.text(key);
+      from = node.where(key);
+    };
+    file_option("dds_profiles", options.dds_profiles_file, profiles_from);
+    file_option("dds_topic_profiles", options.dds_topic_profiles_file, topic_profiles_from);
+    file_option("dds_participant_profiles", options.participant_profiles_file,
+                participant_profiles_from);
     options.participant_profile =
         node.text_or("dds_participant_profile", options.participant_profile);
     options.domain_id = static_cast<std::uint32_t>(node.integer_or("domain_id", 0, 0, 232));
@@ -84,25 +94,33 @@ NodeOptions load_node_options(const ConfigNode& config, const std::string& compo
     options.lockstep_timeout =
         node.number_or("lockstep_timeout", options.lockstep_timeout, 0.1, 3600.0);
   }
-  if (const char* file = std::getenv("ARAS_DDS_PROFILES"); file && *file) {
-    options.dds_profiles_file = file;
-  }
-  if (const char* file = std::getenv("ARAS_DDS_TOPIC_PROFILES"); file && *file) {
-    options.dds_topic_profiles_file = file;
-  }
-  if (const char* file = std::getenv("ARAS_DDS_PARTICIPANT_PROFILES"); file && *file) {
-    options.participant_profiles_file = file;
+  const auto file_override = [](const char* variable, std::string& file, std::string& from) {
+    if (const char* value = std::getenv(variable); value && *value) {
+      file = value;
+      from = variable;
+    }
+  };
+  file_override("ARAS_DDS_PROFILES", options.dds_profiles_file, profiles_from);
+  file_override("ARAS_DDS_TOPIC_PROFILES", options.dds_topic_profiles_file, topic_profiles_from);
+  file_override("ARAS_DDS_PARTICIPANT_PROFILES", options.participant_profiles_file,
+                participant_profiles_from);
+  for (const auto& [file, from] :
+       {std::pair{&options.dds_profiles_file, &profiles_from},
+        {&options.dds_topic_profiles_file, &topic_profiles_from},
+        {&options.participant_profiles_file, &participant_profiles_from}}) {
+    if (file->empty()) continue;
+    if (const std::string why = why_unreadable(*file); !why.empty())
+      throw ConfigError(*from + ": " + *file + ": " + why);
   }
   if (const char* name = std::getenv("ARAS_DDS_PARTICIPANT_PROFILE"); name && *name) {
     options.participant_profile = name;
   }
   if (const char* domain = std::getenv("ARAS_DOMAIN_ID"); domain && *domain) {
-    char* end = nullptr;
-    const long value = std::strtol(domain, &end, 10);
-    if (*end != '\0' || value < 0 || value > 232) {
+    const std::optional<std::int64_t> value = parse_decimal_integer(domain);
+    if (!value || *value < 0 || *value > 232) {
       throw ConfigError(std::string("ARAS_DOMAIN_ID: '") + domain + "' is not a domain id 0..232");
     }
-    options.domain_id = static_cast<std::uint32_t>(value);
+    options.domain_id = static_cast<std::uint32_t>(*value);
   }
   if (const char* clock = std::getenv("ARAS_CLOCK"); clock && *clock) {
     if (!parse_clock_mode(clock, options.clock)) {
@@ -120,10 +138,19 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   // Registering every bus type before the participant exists closes both holes.
   aras::msg::register_all_types();
   route_fast_dds_log();
+  // Before our own participant makes files there: those of processes that died unclosed.
+  if (const StaleSharedMemory stale = remove_stale_shared_memory(); stale.files > 0) {
+    log(LogLevel::kInfo, "removed " + std::to_string(stale.files) +
+                             " shared-memory files of dead DDS participants (" +
+                             std::to_string(stale.bytes / 1024) + " KiB) from /dev/shm");
+  }
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const auto load = [factory](const std::string& file) {
-    if (!file_exists(file) || factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
-      throw NodeError(file + ": cannot load Fast DDS XML profiles");
+    if (const std::string why = why_unreadable(file); !why.empty()) {
+      throw ConfigError(file + ": " + why + " (Fast DDS XML profiles)");
+    }
+    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+      throw ConfigError(file + ": not valid Fast DDS XML profiles");
     }
   };
   load(options.dds_topic_profiles_file);
@@ -132,8 +159,8 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
       ReturnCode_t::RETCODE_OK) {
-    throw NodeError(options.dds_profiles_file + ": no participant profile '" +
-                    options.participant_profile + "'");
+    throw ConfigError(options.dds_profiles_file + ": no participant profile '" +
+                      options.participant_profile + "'");
   }
   qos.name("aras/" + options.component);
   auto* participant = factory->create_participant(options.domain_id, qos, listener);

@@ -155,8 +155,8 @@ SerializedSubscription& Node::subscribe_serialized(std::string_view topic,
   const std::string name(topic);
   const TopicInfo& info = *find_bus_topic(bus_type(topic).topic);
   auto subscription = std::make_unique<SerializedSubscription>(
-      name, clock_, options_.startup_timeout, clock_.simulated() ? info.deadline : 0.0,
-      liveness_window(info), clock_.simulated(), [this] { wake(); }, std::move(on_sample));
+      name, clock_, options_.startup_timeout, judged_deadline(info), liveness_window(info),
+      clock_.simulated(), [this] { wake(); }, std::move(on_sample));
   auto& ref = *subscription;
   create_reader(name, new SerializedPubSubType(bus_type(topic)), subscription.get());
   subscriptions_.push_back(std::move(subscription));

@@ -38,12 +38,21 @@ class CanBus {
   virtual bool end_of_input() const { return false; }
   // Frames the backend itself rejected as malformed (bad datagrams, bad log lines).
   virtual std::uint64_t malformed() const { return 0; }
+  // Why the last send failed. Written by send() only, so a sending thread may read it while
+  // another receives.
   const std::string& last_error() const { return last_error_; }
+  // Why the last malformed input was rejected; written by receive() only.
+  const std::string& last_receive_error() const { return last_receive_error_; }
 
  protected:
   std::string last_error_;
+  std::string last_receive_error_;
 };
 
 std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions& options);
+
+// One python-can udp_multicast datagram (a msgpack map) as a frame: "" when it is exactly one
+// frame, else what is wrong with it ("3 bytes after the frame", "not a msgpack map", ...).
+std::string decode_udp_multicast_datagram(const char* data, std::size_t size, CanFrame& frame);
 
 }  // namespace aras::gateway

@@ -30,12 +30,22 @@ std::optional<E2eSignals> e2e_signals(const DbcMessage& message);
 enum class E2eResult { kOk, kBadCrc, kRepeatedCounter, kSkippedCounter, kTooShort };
 const char* to_string(E2eResult result);
 
-// Receiver side: one counter history per message identifier.
+// Receiver side: one counter history per message identifier. A counter that advanced by up to
+// `max_delta_counter` since the last good frame is accepted, the frames in between counted as
+// lost (AUTOSAR E2E's MaxDeltaCounter): with 1, one lost or corrupted frame would also cost the
+// good frame after it. A repeated counter, or a larger jump, is refused; the history follows the
+// refused frame either way, so the next one in sequence is good again.
 class E2eChecker {
  public:
+  explicit E2eChecker(int max_delta_counter = 1) : max_delta_(max_delta_counter) {}
+
   E2eResult check(const DbcMessage& message, const E2eSignals& signals, const CanFrame& frame);
+  // Frames the counter says were lost just before the frame last accepted [-].
+  int last_lost() const { return last_lost_; }
 
  private:
+  int max_delta_;  // [-], 1..15
+  int last_lost_ = 0;
   std::map<std::uint32_t, int> last_counter_;
 };
 

@@ -16,6 +16,7 @@ namespace aras::gateway {
 struct FrameCheck {
   const DbcMessage* message = nullptr;  // the frame's DBC message, if its identifier has one
   std::string error;                    // empty: good data, `decoded` holds its signals
+  int lost = 0;  // good data: frames its E2E counter says were lost just before it [-]
 };
 
 FrameCheck check_frame(const Dbc& dbc, const CanFrame& frame, E2eChecker& checker,

@@ -25,14 +25,20 @@ struct GatewayOptions {
   // queue full is a counted drop ("receive queue full"). 256 is over 0.5 s of the vehicle's
   // sensor traffic at the node's 2 ms pace.
   std::size_t queue_capacity = 256;
+  // A received E2E counter may advance by up to this much since the last good frame, the frames
+  // in between counted as lost [-], 1..15 (e2e.max_delta_counter).
+  int max_delta_counter = 3;
 };
+
+// The `e2e` section of the gateway's configuration.
+GatewayOptions load_gateway_options(const runtime::ConfigNode& config);
 
 // Reasons counted per window: what went wrong in the last complete one, as
 // "IMU_Rates: bad CRC x3; unknown identifier x1".
 class ReasonCounter {
  public:
   explicit ReasonCounter(double window) : window_(window) {}
-  void count(const std::string& reason);
+  void count(const std::string& reason, std::uint64_t times = 1);
   // The reasons of the last complete window before `now` (empty: none).
   const std::string& recent(double now);
   std::uint64_t total() const { return total_; }
@@ -69,7 +75,8 @@ class Gateway {
   std::uint64_t drops() const;          // frames and samples not passed on, since start [-]
   std::uint64_t send_failures() const;  // [-]
   // Empty when all is well; else why the gateway is DEGRADED at `now` [s, monotonic]: the
-  // messages overdue, the drops and failed sends of the last second, a replay that finished.
+  // messages overdue, the drops, lost frames and failed sends of the last second, a replay that
+  // finished.
   std::string health(double now);
 
  private:
@@ -94,6 +101,7 @@ class Gateway {
   std::vector<TopicSample> ring_;  // the queue, queue_capacity long
   std::size_t head_ = 0, queued_ = 0;
   ReasonCounter dropped_;
+  ReasonCounter lost_;  // per message, frames its E2E counter says never arrived
   ReasonCounter failed_sends_;
 
   std::atomic<bool> running_{false};

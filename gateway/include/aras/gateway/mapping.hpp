@@ -61,6 +61,9 @@ struct TransmitRule {
   double scale = 1.0;
   // Enumeration fields: enumerator index -> DBC raw value; empty where the mapping gives none.
   std::vector<std::optional<std::int64_t>> raw_of_enumerator;
+  // `negative: NAME`: a negative value ("none", e.g. no event ahead) goes out as the raw value
+  // the signal's VAL_ table names NAME, not clamped into the range.
+  std::optional<std::int64_t> raw_when_negative;
 };
 
 struct TransmitMapping {

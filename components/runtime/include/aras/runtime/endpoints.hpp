@@ -137,6 +137,8 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   std::vector<InstanceTracker::Instance> instances() const {
     return tracker_.instances(clock_.now_ns());
   }
+  // Keyed topics with a deadline: the instances whose last sample is older than it.
+  std::vector<std::string> silent_instances() const;
 
   void on_data_available(eprosima::fastdds::dds::DataReader*) override;
   void on_requested_deadline_missed(

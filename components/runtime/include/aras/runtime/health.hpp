@@ -25,6 +25,10 @@ struct InputStatus {
   // input cannot be trusted at all, so the node is FAULT, not merely DEGRADED [-].
   bool conflict = false;
   std::string reason;  // why stale, empty when fresh
+  // Keyed topics: the instances that went silent, no sample within the topic's deadline (their
+  // writer was lost or stopped), while others may still arrive: a reader of aras/warning knows
+  // which function is gone even though the topic as a whole is fresh.
+  std::vector<std::string> silent_instances;
 };
 
 // One subscribed topic. A DDS reader's deadline timer only starts with the first sample, so a

@@ -90,7 +90,7 @@ class Node {
                                InputRole role = InputRole::kRequired) {
     const std::string name(topic.name());
     auto subscription = std::make_unique<Subscription<PubSubType>>(
-        name, clock_, options_.startup_timeout, clock_.simulated() ? topic.info->deadline : 0.0,
+        name, clock_, options_.startup_timeout, judged_deadline(*topic.info),
         liveness_window(*topic.info), clock_.simulated(), [this] { wake(); }, std::move(on_sample));
     auto& ref = *subscription;
     create_reader(name, new PubSubType(), subscription.get());
@@ -166,6 +166,12 @@ class Node {
   // How recently a writer must have published an instance to count as live: 2.5 periods of the
   // topic, or its deadline if longer [s].
   static double liveness_window(const TopicInfo& topic);
+  // The deadline an input's monitor judges its age against on the node's clock, or 0 when DDS
+  // deadline events decide (wall time, unkeyed topics). DDS deadlines are per instance: on a
+  // keyed topic one silent instance (a function gone) would flag the whole topic stale every
+  // period while the others keep arriving, so its freshness is the age of the newest sample of
+  // any instance, and silent instances are named on their own (silent_instances).
+  double judged_deadline(const TopicInfo& topic) const;
 
   eprosima::fastdds::dds::DataWriter* create_writer(
       const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
