@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import check  # noqa: E402
@@ -75,7 +76,17 @@ def main(plan, road):
     human = run([plan, "--road", road, "--s0", "300", "--speed", "25"])
     check(human.returncode == 0 and "warning" in human.stdout, "human summary: " + human.stdout)
 
+    # A map that parses but is no road (its lane section starts beyond the road's end): planned
+    # "ok" and IMMINENT with lanes of zero width, exit 0, before.
+    with open(road) as f:
+        xodr = f.read()
+    start = xodr.index("<laneSection")
+    broken_map = tempfile.NamedTemporaryFile("w", suffix=".xodr", delete=False)
+    broken_map.write(xodr[:start] + xodr[start:].replace('s="0', 's="99999', 1))
+    broken_map.close()
     bad = {
+        "a lane section beyond the road's end": ["--road", broken_map.name, "--s0", "0", "--speed",
+                                                 "20"],
         "unknown road id": ["--road", road, "--road-id", "42", "--s0", "0", "--speed", "20"],
         "s0 off the road": ["--road", road, "--s0", "9999", "--speed", "20"],
         "negative speed": ["--road", road, "--s0", "0", "--speed", "-3"],
@@ -98,6 +109,7 @@ def main(plan, road):
         check(result.stderr.startswith("aras-plan: ") and result.stdout == ""
               and len(result.stderr.splitlines()) == 1,
               "%s: one line, no usage: %r" % (what, result.stderr))
+    os.unlink(broken_map.name)
 
 
 if __name__ == "__main__":
