@@ -79,6 +79,13 @@ set_tests_properties(runtime.two_writers_of_one_instance_are_a_fault PROPERTIES 
 add_executable(cli_unit_tests cli_test.cpp)
 target_link_libraries(cli_unit_tests PRIVATE aras_config GTest::gtest_main aras_warnings)
 gtest_discover_tests(cli_unit_tests TEST_PREFIX cli.)
+# Process limits too small for a node: one line naming them, not an abort.
+add_test(NAME runtime.small_limits_are_one_line
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/small_limits_test.py
+                 $<TARGET_FILE:bus_probe>)
+set_tests_properties(runtime.small_limits_are_one_line PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "ARAS_DOMAIN_ID=29")
+
 # A killed writer of one instance of a keyed topic is named by its readers, on the bus.
 add_test(NAME runtime.a_lost_instance_writer_is_named_by_readers
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/silent_instance_test.py

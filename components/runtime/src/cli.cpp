@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "aras/runtime/log.hpp"
@@ -137,6 +139,13 @@ int run_cli(CLI::App& app, int argc, const char* const* argv, const std::functio
   } catch (const UserError& e) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: out of memory\n", program.c_str());
+    return 1;
+  } catch (const std::system_error& e) {
+    // Thread creation refused: what a small address-space or process limit looks like.
+    std::fprintf(stderr, "%s: %s (out of memory or a process limit)\n", program.c_str(), e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
     return 1;

@@ -1,5 +1,6 @@
 #include "aras/runtime/participant.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <fastdds/dds/log/Log.hpp>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 
 #include "aras/msg/register_all_types.hpp"
 #include "aras/runtime/files.hpp"
@@ -138,6 +140,16 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   // Registering every bus type before the participant exists closes both holes.
   aras::msg::register_all_types();
   route_fast_dds_log();
+  // Below this, Fast DDS fails inside its own code, and on the way out trips an assertion that
+  // aborts the process without a word of why.
+  constexpr rlim_t kParticipantAddressSpace = 160ull << 20;  // measured: 117 MiB fails [B]
+  if (rlimit limit{}; getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+                      limit.rlim_cur < kParticipantAddressSpace) {
+    throw std::runtime_error("out of memory: the address-space limit (ulimit -v) of " +
+                             std::to_string(limit.rlim_cur >> 20) + " MiB is below the " +
+                             std::to_string(kParticipantAddressSpace >> 20) +
+                             " MiB a DDS participant needs");
+  }
   // Before our own participant makes files there: those of processes that died unclosed.
   if (const StaleSharedMemory stale = remove_stale_shared_memory(); stale.files > 0) {
     log(LogLevel::kInfo, "removed " + std::to_string(stale.files) +
