@@ -6,6 +6,7 @@ usage: aras_plan_test.py ARAS_PLAN ROAD.xodr
 
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -75,6 +76,15 @@ def main(plan, road):
 
     human = run([plan, "--road", road, "--s0", "300", "--speed", "25"])
     check(human.returncode == 0 and "warning" in human.stdout, "human summary: " + human.stdout)
+
+    # A 64 KiB stack (ulimit -s 64) is enough: the planner's second-order AD variables live on
+    # the heap (SIGSEGV in the PreviewPlanner constructor, before).
+    def small_stack():
+        resource.setrlimit(resource.RLIMIT_STACK, (64 << 10, 64 << 10))
+    small = subprocess.run([plan, "--road", road, "--s0", "300", "--speed", "25", "--json"],
+                           capture_output=True, text=True, timeout=120, preexec_fn=small_stack)
+    check(small.returncode == 0 and json.loads(small.stdout)["status"] == "ok",
+          "ulimit -s 64: exit %d, %s" % (small.returncode, small.stderr[-200:]))
 
     # A map that parses but is no road (its lane section starts beyond the road's end): planned
     # "ok" and IMMINENT with lanes of zero width, exit 0, before.

@@ -22,6 +22,11 @@ bool in_defect_row(const StageSparsity& sparsity, int state, int variable) {
 
 }  // namespace
 
+struct SecondOrderNode {
+  Ad2 z[kNodeVariables];
+  Ad2 out[kStageOutputs];
+};
+
 StageSparsity::StageSparsity(const StageParameters& stage) {
   // Random points inside the variables' working range, with curvature, away from kinks.
   std::uint32_t seed = 12345u;
@@ -29,8 +34,9 @@ StageSparsity::StageSparsity(const StageParameters& stage) {
     seed = seed * 1664525u + 1013904223u;
     return lo + (hi - lo) * static_cast<double>(seed >> 8) / static_cast<double>(1u << 24);
   };
-  Ad2 z[kNodeVariables];
-  Ad2 out[kStageOutputs];
+  const auto work = std::make_unique<SecondOrderNode>();
+  Ad2* z = work->z;
+  Ad2* out = work->out;
   for (int trial = 0; trial < 4; ++trial) {
     for (int j = 0; j < kNodeVariables; ++j) {
       const double value = j == kSpeed ? random(5.0, 30.0) : random(0.1, 0.9);
@@ -75,7 +81,8 @@ PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
     : sparsity_(stage),
       dims_(node_count, sparsity_),
       stage_values_(static_cast<std::size_t>(dims_.nodes * kStageOutputs)),
-      stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)) {
+      stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)),
+      second_order_(std::make_unique<SecondOrderNode>()) {
   data_.kappa.resize(static_cast<std::size_t>(dims_.nodes));
   data_.lower.resize(static_cast<std::size_t>(dims_.variables));
   data_.upper.resize(static_cast<std::size_t>(dims_.variables));
@@ -84,6 +91,8 @@ PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
   point_.z_upper.resize(static_cast<std::size_t>(dims_.variables));
   point_.lambda.resize(static_cast<std::size_t>(dims_.constraints));
 }
+
+PreviewNlp::~PreviewNlp() = default;
 
 double PreviewNlp::trapezoid_weight(int node) const {
   return (node == 0 || node == dims_.nodes - 1) ? 0.5 * data_.ds : data_.ds;
@@ -266,8 +275,8 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   const double half = 0.5 * data_.ds;
   const int defects = kNodeStates * (dims_.nodes - 1);
   double weights[kStageOutputs];
-  Ad2 z[kNodeVariables];
-  Ad2 out[kStageOutputs];
+  Ad2* z = second_order_->z;
+  Ad2* out = second_order_->out;
   int e = 0;
   for (int k = 0; k < dims_.nodes; ++k) {
     // The node's share of the Lagrangian: its cost, the two defects it enters, its path rows.

@@ -9,6 +9,7 @@
 
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <memory>
 #include <vector>
 
 #include "stage.hpp"
@@ -53,9 +54,15 @@ struct NlpPoint {
   bool has_multipliers = false;  // false: Ipopt initialises the multipliers itself
 };
 
+// One node's variables and stage outputs in second-order AD (about 1.2 KB each, 25 KB in all).
+// Kept on the heap, not the stack, so that a small stack (ulimit -s 64, a thread's) still
+// solves: on the stack they made the planner's construction crash there.
+struct SecondOrderNode;
+
 class PreviewNlp : public Ipopt::TNLP {
  public:
   PreviewNlp(int node_count, const StageParameters& stage);
+  ~PreviewNlp() override;
 
   const NlpDimensions& dims() const { return dims_; }
   NlpData& data() { return data_; }
@@ -118,6 +125,7 @@ class PreviewNlp : public Ipopt::TNLP {
   // Workspace: per node, the 14 stage outputs and their 14 x 10 Jacobian (row-major).
   std::vector<double> stage_values_;
   std::vector<double> stage_jacobians_;
+  std::unique_ptr<SecondOrderNode> second_order_;  // made once: no allocation per Hessian
 };
 
 }  // namespace aras::cw::detail
