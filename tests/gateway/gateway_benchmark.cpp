@@ -3,27 +3,14 @@
 // test: run build/tests/gateway/gateway_benchmark.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-
 #include "aras/gateway/gateway.hpp"
+#include "shipped_config.hpp"
 
 namespace aras::gateway {
 namespace {
 
-const Dbc& dbc() {
-  static const Dbc d = load_dbc(ARAS_CAN_CONFIG_DIR "/motorcycle.dbc");
-  return d;
-}
-
-const GatewayMapping& mapping() {
-  static const auto config = [] {
-    std::ifstream in(ARAS_CAN_CONFIG_DIR "/gateway.yaml");
-    return runtime::ConfigNode::from_string(std::string(std::istreambuf_iterator<char>(in), {}),
-                                            "gateway.yaml");
-  }();
-  static const GatewayMapping m = load_mapping(config, dbc());
-  return m;
-}
+const Dbc& dbc() { return testing_support::vehicle_dbc(); }
+const GatewayMapping& mapping() { return testing_support::shipped_mapping(); }
 
 // Nothing to receive or send: the benchmark hands frames to on_frame() itself.
 class NullBus final : public CanBus {
@@ -33,12 +20,7 @@ class NullBus final : public CanBus {
 };
 
 CanFrame frame_of(const std::string& message, E2eProtector& protector) {
-  const DbcMessage& m = *dbc().message(message);
-  CanFrame frame;
-  frame.id = m.id;
-  frame.length = static_cast<std::uint8_t>(m.dlc);
-  protector.protect(m, *e2e_signals(m), frame);
-  return frame;
+  return testing_support::protected_frame(message, {}, protector);
 }
 
 // The IMU pair (IMU_Accel, then IMU_Rates completing an aras/sensor/imu sample), taken by the

@@ -7,28 +7,17 @@
 
 #include <chrono>
 #include <deque>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "shipped_config.hpp"
+
 namespace aras::gateway {
 namespace {
 
-const Dbc& dbc() {
-  static const Dbc d = load_dbc(ARAS_CAN_CONFIG_DIR "/motorcycle.dbc");
-  return d;
-}
-
-const GatewayMapping& shipped() {
-  static const auto config = [] {
-    std::ifstream in(ARAS_CAN_CONFIG_DIR "/gateway.yaml");
-    return runtime::ConfigNode::from_string(std::string(std::istreambuf_iterator<char>(in), {}),
-                                            "gateway.yaml");
-  }();
-  static const GatewayMapping mapping = load_mapping(config, dbc());
-  return mapping;
-}
+const Dbc& dbc() { return testing_support::vehicle_dbc(); }
+const GatewayMapping& shipped() { return testing_support::shipped_mapping(); }
 
 // Frames the test queues come out of receive(); what the gateway sends is kept.
 class BufferBus final : public CanBus {
@@ -67,17 +56,9 @@ class BufferBus final : public CanBus {
   std::atomic<bool> finished_{false}, ended_{false};
 };
 
-// A frame of `message` with the given raw signal values, counter and CRC as its sender writes
-// them.
 CanFrame frame_of(const std::string& message, const std::map<std::string, std::int64_t>& raw,
                   E2eProtector& protector) {
-  const DbcMessage& m = *dbc().message(message);
-  CanFrame frame;
-  frame.id = m.id;
-  frame.length = static_cast<std::uint8_t>(m.dlc);
-  for (const auto& [signal, value] : raw) EXPECT_TRUE(encode_raw(*m.signal(signal), value, frame));
-  protector.protect(m, *e2e_signals(m), frame);
-  return frame;
+  return testing_support::protected_frame(message, raw, protector);
 }
 
 double value(const TopicSample& s, const std::string& name) {
