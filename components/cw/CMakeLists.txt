@@ -1,10 +1,11 @@
 # Core: OCP, Ipopt solver, warning logic, the planning step, options. No DDS.
 add_library(aras_cw_core STATIC src/preview_nlp.cpp src/preview_planner.cpp src/curve_warning.cpp
-                               src/curve_warning_function.cpp src/options.cpp)
+                               src/curve_warning_function.cpp src/options.cpp
+                               src/own_stack_worker.cpp)
 target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aras_cw_core PUBLIC aras_config aras_vehicle aras_warning_filter
-                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT)
+                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT Threads::Threads)
 target_link_libraries(aras_cw_core PRIVATE aras_warnings)
 
 # The node: IDL <-> core conversion and wiring only.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "own_stack_worker.hpp"
 #include "preview_nlp.hpp"
 
 namespace aras::cw {
@@ -331,14 +332,21 @@ double envelope_use(const RiderProfile& rider, double a_x, double a_y) {
   return std::max(0.0, *std::max_element(sides, sides + kEnvelopeSides));
 }
 
+// What the worker's thread gets: the default of an unlimited process, 100 times what the AD needs.
+constexpr std::size_t kPlannerStack = std::size_t{8} << 20;  // [B]
+
 PreviewPlanner::PreviewPlanner(const PlannerOptions& options, const VehicleParameters& vehicle,
                                const RiderProfile& rider, const FrictionLimits& friction)
-    : impl_(std::make_unique<Impl>(options, vehicle, rider, friction)) {}
+    : worker_(std::make_unique<detail::OwnStackWorker>(kPlannerStack)) {
+  worker_->run([&] { impl_ = std::make_unique<Impl>(options, vehicle, rider, friction); });
+}
 
 PreviewPlanner::~PreviewPlanner() = default;
 
 const PreviewManoeuvre& PreviewPlanner::plan(const VehicleState& state, const RoadAhead& road) {
-  return impl_->plan(state, road);
+  const PreviewManoeuvre* result = nullptr;
+  worker_->run([&] { result = &impl_->plan(state, road); });
+  return *result;
 }
 
 void PreviewPlanner::reset() {

@@ -42,6 +42,10 @@ struct PlannerOptions {
   double tolerance = 1e-3;   // Ipopt convergence tolerance [-]
 };
 
+namespace detail {
+class OwnStackWorker;
+}  // namespace detail
+
 class PreviewPlanner {
  public:
   PreviewPlanner(const PlannerOptions& options, const vehicle::VehicleParameters& vehicle,
@@ -70,6 +74,8 @@ class PreviewPlanner {
 
  private:
   struct Impl;
+  // The solver runs here, on a stack of its own size, whatever the caller's (own_stack_worker.hpp).
+  std::unique_ptr<detail::OwnStackWorker> worker_;
   std::unique_ptr<Impl> impl_;
 };
 
