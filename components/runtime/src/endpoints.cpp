@@ -15,7 +15,13 @@ SubscriptionBase::SubscriptionBase(std::string topic, const Clock& clock, double
       monitor_(std::move(topic), clock.now_ns(), startup_timeout, deadline),
       tracker_(window),
       hold_(hold),
-      wake_(std::move(wake)) {}
+      wake_(std::move(wake)) {
+  // Keyed topics with a deadline name their silent instances; decided once, not per loop.
+  if (const TopicInfo* info = find_bus_topic(monitor_.topic());
+      info != nullptr && !info->key.empty() && info->deadline > 0.0) {
+    silent_after_ns_ = static_cast<std::uint64_t>(s_to_ns(info->deadline));
+  }
+}
 
 // DDS listener threads record, the node thread applies.
 
@@ -70,13 +76,8 @@ std::string SubscriptionBase::why_stale() const {
 }
 
 std::vector<std::string> SubscriptionBase::silent_instances() const {
-  std::vector<std::string> silent;
-  const TopicInfo* info = find_bus_topic(topic());
-  if (info == nullptr || info->key.empty() || info->deadline <= 0.0) return silent;
-  for (const auto& instance : instances()) {
-    if (instance.age > info->deadline) silent.push_back(instance.instance);
-  }
-  return silent;
+  if (silent_after_ns_ == 0) return {};
+  return tracker_.silent(clock_.now_ns(), silent_after_ns_);
 }
 
 void SubscriptionBase::accepted(const std::string& instance, const std::string& writer_id,

@@ -103,6 +103,15 @@ std::vector<InstanceTracker::Instance> InstanceTracker::instances(std::uint64_t 
   return out;
 }
 
+std::vector<std::string> InstanceTracker::silent(std::uint64_t now_ns,
+                                                 std::uint64_t deadline_ns) const {
+  std::vector<std::string> out;
+  for (const auto& [name, state] : states_) {
+    if (now_ns > state.last_ns && now_ns - state.last_ns > deadline_ns) out.push_back(name);
+  }
+  return out;
+}
+
 std::string InstanceTracker::conflict(std::uint64_t now_ns) const {
   for (const auto& [name, state] : states_) {
     std::vector<std::string> live;

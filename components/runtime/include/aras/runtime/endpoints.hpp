@@ -173,6 +173,7 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   const Clock& clock_;
   InputMonitor monitor_;
   InstanceTracker tracker_;
+  std::uint64_t silent_after_ns_ = 0;  // the topic's deadline if keyed, else 0: not judged [ns]
   bool hold_;
 
  private:

@@ -86,6 +86,8 @@ class InstanceTracker {
     std::uint32_t writers = 0;  // writers that published it within the window [-]
   };
   std::vector<Instance> instances(std::uint64_t now_ns) const;
+  // The instances whose last sample is older than `deadline_ns`; empty (no allocation) when none.
+  std::vector<std::string> silent(std::uint64_t now_ns, std::uint64_t deadline_ns) const;
   // "two live writers of instance X: a and b"; empty when every instance has at most one.
   std::string conflict(std::uint64_t now_ns) const;
 
