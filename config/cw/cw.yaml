@@ -10,13 +10,24 @@ rider_profile: normal
 planner:
   rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]
   nodes: 101                # collocation nodes [-] >= 101
-  min_horizon: 150.0        # shortest preview horizon [m]
-  horizon_time: 6.0         # the horizon also covers this long at the current speed [s]
+  # The horizon is max(min_horizon, horizon_time of travel): a comfortable stop and a curve's
+  # entry fit inside it up to 40 m/s. It is shortened to max_step_time of travel per node step
+  # (the roll mode's collocation oscillates on longer steps), and to the road ahead.
+  min_horizon: 250.0        # [m]
+  horizon_time: 8.0         # [s]
+  max_step_time: 0.1        # [s]
   # Envelope use at which, in a steady turn, comfort balances travel time: the apex of a curve
   # of radius R comes out near sqrt(envelope_use * ay_max * R).
   envelope_use: 0.95        # [-]
   jerk_weight: 0.05         # one second at the comfortable jerk costs this many seconds [-]
   excess_weight: 100.0      # one second one envelope unit outside the envelope costs this [-]
+  adherence_weight: 1000.0  # the same outside the friction ellipse, its own slack [-]
+  # The measured roll and roll rate are soft at the plan's start (hang-off, IMU mounting and
+  # fusion bias them): one standard deviation off costs initial_roll_weight seconds. The roll's
+  # is the state's roll_std, at least min_roll_std.
+  initial_roll_weight: 0.05 # [-]
+  min_roll_std: 0.03        # [rad]
+  roll_rate_std: 0.1        # [rad/s]
   jerk_bound_factor: 3.0    # hard jerk bounds, multiples of the rider's comfortable jerk [-]
   lane_margin: 0.75         # kept clear of each usable lane border: rider, lean, margin [m]
   min_speed: 1.0            # [m/s]
@@ -26,6 +37,7 @@ planner:
   recovery_time: 1.0        # an offset outside the lane margin is corrected over this [s]
   max_solve_time: 0.08      # wall-time cap of a warm-started solve [s]
   max_cold_solve_time: 1.0  # wall-time cap of a cold solve (first plan, after a reset) [s]
+  restart_after: 2          # solves in a row without convergence, then the next starts cold [-]
   max_iterations: 100       # [-]
   tolerance: 1.0e-3         # Ipopt convergence tolerance [-]
 
@@ -53,8 +65,20 @@ warning:
   imminent_jerk: -5.0       # [m/s^3]
   hysteresis: 1.0           # a level clears this far above its threshold [m/s^3]
   hold_time: 0.5            # a raised level lasts at least [s]
-  imminent_excess: 0.05     # a plan that must leave the envelope by more is IMMINENT [-]
-  excess_horizon: 3.0       # looked for within this much of the plan [s]
+  # IMMINENT when the plan must leave the envelope by more than the measured state already does
+  # (envelope units), between excess_recovery_time and excess_horizon into the plan: what the
+  # rider must change, not where the rider is.
+  imminent_excess: 0.05     # [-]
+  excess_recovery_time: 0.5 # [s]
+  excess_horizon: 3.0       # [s]
+  imminent_adherence: 0.02  # the same for the friction ellipse, anywhere in the plan [-]
   recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
-  unavailable_after: 1.0    # failed plans for this long make the warning UNAVAILABLE [s]
+  unavailable_after: 1.0    # no converged plan for this long: UNAVAILABLE [s]
+  stale_plan_fraction: 0.5  # ridden past this much of the last converged plan: UNAVAILABLE [-]
+  # A degraded plan (solver overran or failed, the last one shifted) is judged by the braking it
+  # takes from the current speed to the plan's slowest point, as a fraction of the rider's
+  # comfortable braking: CAUTIONARY from the first, IMMINENT from the second [-].
+  stale_cautionary_braking: 0.6
+  stale_imminent_braking: 0.75
+  min_speed: 3.0            # below it the curve warning says NONE, "does not judge" [m/s]

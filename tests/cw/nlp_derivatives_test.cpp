@@ -19,6 +19,7 @@ StageParameters stage_parameters() {
   p.weights.envelope = 0.1;
   p.weights.jerk = 0.05;
   p.weights.excess = 100.0;
+  p.weights.adherence = 1000.0;
   return p;
 }
 
@@ -39,6 +40,7 @@ std::vector<double> random_point(std::mt19937& rng, int nodes) {
     z[kJerk] = 3.0 * unit(rng);
     z[kYawJerk] = 0.5 * unit(rng);
     z[kEnvelopeExcess] = 0.5 + 0.4 * unit(rng);
+    z[kAdherenceExcess] = 0.5 + 0.4 * unit(rng);
   }
   return x;
 }
@@ -51,6 +53,11 @@ class NlpDerivatives : public ::testing::Test {
     nlp_->data().stage = &stage_;
     nlp_->data().ds = 1.7;
     for (int k = 0; k < kNodes; ++k) nlp_->data().kappa[static_cast<std::size_t>(k)] = 0.01 * k;
+    // The soft initial roll enters the objective's derivatives too.
+    nlp_->data().roll = 0.1;
+    nlp_->data().roll_rate = -0.2;
+    nlp_->data().roll_weight = 3.0;
+    nlp_->data().roll_rate_weight = 0.7;
   }
   StageParameters stage_ = stage_parameters();
   Ipopt::SmartPtr<PreviewNlp> nlp_;

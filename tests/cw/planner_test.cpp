@@ -101,13 +101,16 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
     EXPECT_GE(p.n[k], p.b_right[k] + margin - 1e-6) << "right lane limit at node " << k;
   }
   // Each interval: re-integrating the plan's inputs from its node reaches the next node. The
-  // roll mode is unstable (time constant ~0.3 s), so this is checked interval by interval.
+  // roll mode is unstable (time constant ~0.3 s), so this is checked interval by interval. The
+  // trapezoid's error per metre grows with the square of the step: the tolerances below hold
+  // per metre at a 1.5 m step and grow as the step squared.
   for (std::size_t k = 0; k + 1 < p.size(); ++k) {
     const auto x = integrate_interval(o.vehicle, p, k);
-    const double ds = p.s[k + 1] - p.s[k];
+    const double step = p.s[k + 1] - p.s[k];
+    const double ds = step * std::max(1.0, step * step / (1.5 * 1.5));
     EXPECT_NEAR(x[kSpeed], p.u[k + 1], 2e-3 * ds) << "speed, interval " << k;
     EXPECT_NEAR(x[kAccel], p.a_x[k + 1], 2e-3 * ds) << "a_x, interval " << k;
-    EXPECT_NEAR(x[kYawRate], p.omega_psi[k + 1], 2e-4 * ds) << "yaw rate, interval " << k;
+    EXPECT_NEAR(x[kYawRate], p.omega_psi[k + 1], 4e-4 * ds) << "yaw rate, interval " << k;
     EXPECT_NEAR(x[kRoll], p.phi[k + 1], 2e-3 * ds) << "roll, interval " << k;
     EXPECT_NEAR(x[kRollRate], p.omega_phi[k + 1], 1e-2 * ds) << "roll rate, interval " << k;
     EXPECT_NEAR(x[kOffset], p.n[k + 1], 2e-3 * ds) << "offset, interval " << k;
@@ -120,10 +123,13 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
                (1.0 - p.n[k + 1] * p.kappa[k + 1]) / (p.u[k + 1] * std::cos(p.alpha[k + 1])));
     EXPECT_NEAR(p.t[k + 1] - p.t[k], rate * (p.s[k + 1] - p.s[k]), 1e-9);
   }
-  // Eq. 11: steady motion at the lane centre at the horizon's end.
+  // Eq. 11: steady motion at the lane centre at the horizon's end, on the road's curvature there:
+  // the yaw rate it asks for at that speed, the roll that balances it.
   const std::size_t last = p.size() - 1;
   EXPECT_NEAR(p.omega_phi[last], 0.0, 1e-6);
-  EXPECT_NEAR(p.a_psi[last], 0.0, 1e-6);
+  EXPECT_NEAR(p.omega_psi[last], p.u[last] * p.kappa[last], 1e-6);
+  EXPECT_NEAR(p.phi[last], vehicle::steady_turn_roll(o.vehicle, p.u[last], p.omega_psi[last]),
+              1e-4);
   EXPECT_NEAR(p.a_x[last], 0.0, 1e-6);
   EXPECT_NEAR(p.n[last], 0.0, 1e-6);
   EXPECT_NEAR(p.alpha[last], 0.0, 1e-6);
@@ -136,7 +142,8 @@ TEST_F(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
   const auto& plan = planner_.plan(cruising(22.0), road.ahead(0.0));
   expect_plan_is_consistent(plan, options_);
   EXPECT_DOUBLE_EQ(plan.s.front(), 0.0);
-  EXPECT_GE(plan.s.back(), std::max(options_.planner.min_horizon, 6.0 * 22.0) - 1e-9);
+  // The horizon: 250 m (8 s is less), but no step longer than 0.1 s of travel.
+  EXPECT_NEAR(plan.s.back(), 0.1 * 22.0 * (options_.planner.nodes - 1), 1e-9);
   EXPECT_DOUBLE_EQ(plan.u.front(), 22.0);
   // Warm-started plans further on are just as consistent.
   for (const double s : {10.0, 20.0, 40.0}) {

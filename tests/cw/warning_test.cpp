@@ -29,7 +29,7 @@ class WarningBehaviour : public ::testing::Test {
  protected:
   CwOptions options_ = testing::untimed_options();
   PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
-  CurveWarning warning_{options_.warning};
+  CurveWarning warning_{options_.warning, options_.rider.ax_brake_max};
 };
 
 const testing::ApproachStep* first_warning(const std::vector<testing::ApproachStep>& steps) {
@@ -132,36 +132,40 @@ TEST_F(WarningBehaviour, StraightRoadNeverWarns) {
 
 TEST(CurveWarningLogic, FailedPlansHoldTheLevelThenBecomeUnavailable) {
   WarningOptions options;
-  CurveWarning warning(options);
+  CurveWarning warning(options, 4.0);
   PreviewManoeuvre plan;
   plan.resize(3);
   plan.status = PlanStatus::kOk;
   plan.t = {0.0, 0.5, 1.0};
-  plan.s = {0.0, 10.0, 20.0};
+  plan.s = {0.0, 30.0, 60.0};
   plan.j_x = {-6.0, -6.0, -6.0};
   RoadAhead road;
-  road.distance_to_next_curve = 40.0;
+  road.distance_to_next_curve = 40.0;  // inside the plan's 60 m
   EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kCautionary);
   EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kImminent);
   EXPECT_DOUBLE_EQ(warning.decision().time_to_curve, 2.0);
   PreviewManoeuvre failed;
   failed.status = PlanStatus::kFailed;
   EXPECT_EQ(warning.update(0.2, failed, 20.0, road).level, WarningLevel::kImminent);
-  EXPECT_EQ(warning.update(1.1, failed, 20.0, road).level, WarningLevel::kImminent);
-  EXPECT_EQ(warning.update(1.3, failed, 20.0, road).level, WarningLevel::kUnavailable);
+  EXPECT_EQ(warning.update(1.0, failed, 20.0, road).level, WarningLevel::kImminent);
+  // 1 s after the last converged plan.
+  EXPECT_EQ(warning.update(1.15, failed, 20.0, road).level, WarningLevel::kUnavailable);
+  EXPECT_NE(warning.decision().reason.find("no valid preview manoeuvre for"), std::string::npos)
+      << warning.decision().reason;
   plan.j_x = {0.0, 0.0, 0.0};
   EXPECT_EQ(warning.update(1.4, plan, 20.0, road).level, WarningLevel::kNone);
 }
 
 TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {
   WarningOptions options;  // cautionary -3, hysteresis 1, hold 0.5 s
-  CurveWarning warning(options);
+  CurveWarning warning(options, 4.0);
   PreviewManoeuvre plan;
   plan.resize(2);
   plan.status = PlanStatus::kOk;
   plan.t = {0.0, 1.0};
   plan.s = {0.0, 20.0};
   RoadAhead road;
+  road.distance_to_next_curve = 15.0;
   auto level_at = [&](double now, double jerk) {
     plan.j_x = {jerk, jerk};
     return warning.update(now, plan, 20.0, road).level;

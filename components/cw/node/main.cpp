@@ -55,6 +55,7 @@ void to_core(const aras::msg::VehicleState& state, const aras::msg::RoadAhead& r
   out.state.yaw_accel = state.yaw_accel();
   out.state.roll = state.roll();
   out.state.roll_rate = state.roll_rate();
+  out.state.roll_std = state.roll_std();
   out.state.offset = road.n();
   out.state.heading = road.alpha();
 }

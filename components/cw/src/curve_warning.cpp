@@ -1,6 +1,10 @@
 #include "aras/cw/curve_warning.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace aras::cw {
@@ -19,12 +23,31 @@ double at_time(const PreviewManoeuvre& plan, const std::vector<double>& values, 
   return values[i - 1] + f * (values[i] - values[i - 1]);
 }
 
-double max_excess(const PreviewManoeuvre& plan, double horizon) {
-  double excess = 0.0;
-  for (std::size_t i = 0; i < plan.size() && plan.t[i] <= horizon; ++i) {
-    excess = std::max(excess, plan.envelope_excess[i]);
+// How much a slack must grow over its value at the plan's start (the measured state's), at the
+// plan's times in [from, to] [-].
+double growth(const PreviewManoeuvre& plan, const std::vector<double>& slack, double from,
+              double to) {
+  double most = 0.0;
+  for (std::size_t i = 1; i < plan.size() && plan.t[i] <= to; ++i) {
+    if (plan.t[i] >= from) most = std::max(most, slack[i] - slack[0]);
   }
-  return excess;
+  return most;
+}
+
+// The constant deceleration that takes `speed` down to the plan's slowest speed where the plan
+// reaches it; 0 when the plan asks for no slowing [m/s^2].
+double braking_to_slowest(const PreviewManoeuvre& plan, double speed) {
+  const auto slowest = std::min_element(plan.u.begin() + 1, plan.u.end());
+  const auto k = static_cast<std::size_t>(slowest - plan.u.begin());
+  const double distance = plan.s[k] - plan.s[0];
+  if (*slowest >= speed || distance <= 0.0) return 0.0;
+  return (speed * speed - *slowest * *slowest) / (2.0 * distance);
+}
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
 }
 
 // The initial jerk falls as the risk grows: its thresholds, in m/s^3, are the filter's.
@@ -56,54 +79,120 @@ double initial_jerk(const PreviewManoeuvre& plan, double window) {
   return covered > 0.0 ? area / covered : plan.j_x[0];
 }
 
-CurveWarning::CurveWarning(const WarningOptions& options)
-    : options_(options), filter_(level_filter_options(options)) {}
-
-WarningLevel CurveWarning::proposal(double jerk, double excess, WarningLevel current) const {
-  if (excess > options_.imminent_excess) return WarningLevel::kImminent;
-  return filter_.classify(jerk, current);
+CurveWarning::CurveWarning(const WarningOptions& options, double comfortable_braking)
+    : options_(options),
+      comfortable_braking_(comfortable_braking),
+      filter_(level_filter_options(options)) {
+  if (!(comfortable_braking > 0.0)) {
+    throw std::invalid_argument("curve warning: the comfortable braking must be > 0");
+  }
 }
 
-WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
-                                     const RoadAhead& road) const {
+WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
+                                    const RoadAhead& road, WarningLevel current) const {
   WarningDecision d;
-  if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
+  if (plan.status == PlanStatus::kFailed || plan.size() < 2) {
     d.level = WarningLevel::kUnavailable;
     d.reason = "no valid preview manoeuvre";
     return d;
   }
   d.initial_jerk = initial_jerk(plan, options_.jerk_window);
-  const double excess = max_excess(plan, options_.excess_horizon);
-  d.level = proposal(d.initial_jerk, excess, WarningLevel::kNone);
-  d.risk_index = 100.0 * std::clamp(d.initial_jerk / options_.full_risk_jerk, 0.0, 1.0);
-  if (excess > options_.imminent_excess) d.risk_index = 100.0;
   d.recommended_accel = at_time(plan, plan.a_x, options_.recommendation_time);
   d.distance_to_curve = road.distance_to_next_curve;
   d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1) : -1.0;
-  if (excess > options_.imminent_excess) {
-    d.reason = "the preview must leave the rider's envelope";
-  } else if (d.level != WarningLevel::kNone) {
-    d.reason = "initial preview jerk " + std::to_string(d.initial_jerk) + " m/s^3";
+
+  if (speed < options_.min_speed) {
+    d.reason = format("below %.1f m/s the curve warning does not judge", options_.min_speed);
+    return d;
+  }
+  const double span = plan.s.back() - plan.s.front();
+  if (d.distance_to_curve < 0.0 || d.distance_to_curve > span) {
+    if (plan.envelope_excess[0] > options_.imminent_excess) {
+      d.reason = format("past the rider's envelope by %.2f with no curve in the %.0f m horizon",
+                        plan.envelope_excess[0], span);
+    }
+    return d;
+  }
+
+  if (plan.status == PlanStatus::kDegraded) {
+    // The shifted plan's jerk belongs to the state it was planned from; its speeds ahead still
+    // say what the curve allows.
+    const double braking = braking_to_slowest(plan, speed) / comfortable_braking_;
+    d.risk_index = 100.0 * std::clamp(braking, 0.0, 1.0);
+    const char* what =
+        "preview degraded (solver overran or failed): reaching the last plan's "
+        "slowest point needs %.0f %% of comfortable braking";
+    d.reason = format(what, 100.0 * braking);
+    if (braking >= options_.stale_imminent_braking) {
+      d.level = WarningLevel::kImminent;
+    } else if (braking >= options_.stale_cautionary_braking) {
+      d.level = WarningLevel::kCautionary;
+    }
+    return d;
+  }
+
+  d.risk_index = 100.0 * std::clamp(d.initial_jerk / options_.full_risk_jerk, 0.0, 1.0);
+  const double adherence =
+      growth(plan, plan.adherence_excess, options_.excess_recovery_time, plan.t.back());
+  const double excess =
+      growth(plan, plan.envelope_excess, options_.excess_recovery_time, options_.excess_horizon);
+  if (adherence > options_.imminent_adherence) {
+    d.level = WarningLevel::kImminent;
+    d.risk_index = 100.0;
+    d.reason = format("the preview cannot stay inside tyre adherence (%.0f %% of it)",
+                      100.0 * (1.0 + adherence + plan.adherence_excess[0]));
+  } else if (excess > options_.imminent_excess) {
+    d.level = WarningLevel::kImminent;
+    d.risk_index = 100.0;
+    d.reason = format("the preview must leave the rider's envelope by %.2f within %.1f s", excess,
+                      options_.excess_horizon);
+  } else {
+    d.level = filter_.classify(d.initial_jerk, current);
+    if (d.level != WarningLevel::kNone) {
+      d.reason = format("initial preview jerk %.2f m/s^3", d.initial_jerk);
+    }
   }
   return d;
 }
 
+WarningDecision CurveWarning::assess(const PreviewManoeuvre& plan, double speed,
+                                     const RoadAhead& road) const {
+  return judge(plan, speed, road, WarningLevel::kNone);
+}
+
 const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& plan, double speed,
                                             const RoadAhead& road) {
-  if (plan.status == PlanStatus::kFailed || plan.size() == 0) {
-    if (filter_.fail(now)) {
-      return unavailable("no valid preview manoeuvre for " +
-                         std::to_string(filter_.failing_for(now)) + " s");
+  const bool failed = plan.status == PlanStatus::kFailed || plan.size() < 2;
+  const double since_good = last_good_at_ < 0.0 ? 0.0 : now - last_good_at_;
+  if (failed) {
+    if (filter_.fail(now) || since_good >= options_.unavailable_after) {
+      return unavailable(format("no valid preview manoeuvre for %.1f s",
+                                std::max(filter_.failing_for(now), since_good)));
     }
     decision_.reason = "preview failed: level held";
-    return decision_;  // hold: a solver failure must not clear a warning
+    return decision_;  // hold: a solver failure must not clear a warning at once
   }
-  WarningDecision d = assess(plan, speed, road);
+  const bool degraded = plan.status == PlanStatus::kDegraded;
+  if (!degraded) {
+    last_good_at_ = now;
+    last_good_start_ = plan.s.front();
+    last_good_end_ = plan.s.back();
+  } else if (last_good_at_ < 0.0 || since_good >= options_.unavailable_after) {
+    return unavailable(format("no converged preview manoeuvre for %.1f s", since_good));
+  } else if (plan.s.front() - last_good_start_ >=
+             options_.stale_plan_fraction * (last_good_end_ - last_good_start_)) {
+    return unavailable(format("the vehicle has ridden past %.0f %% of the last converged preview",
+                              100.0 * options_.stale_plan_fraction));
+  }
+  WarningDecision d = judge(plan, speed, road, filter_.level());
+  const WarningLevel judged = d.level;
   // A shifted old plan may raise the level but never lower it.
-  d.level = filter_.update(
-      now, proposal(d.initial_jerk, max_excess(plan, options_.excess_horizon), filter_.level()),
-      plan.status == PlanStatus::kDegraded);
-  if (d.level == WarningLevel::kNone) d.reason.clear();
+  d.level = filter_.update(now, judged, degraded);
+  if (d.level != judged) {
+    d.reason = std::string(to_string(d.level)) + " held" +
+               (degraded ? " through a degraded preview" : " for the hold time") +
+               (d.reason.empty() ? "" : "; " + d.reason);
+  }
   decision_ = std::move(d);
   return decision_;
 }

@@ -1,6 +1,8 @@
 #include "aras/cw/curve_warning_function.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 
 #include "aras/runtime/clock.hpp"
 
@@ -26,11 +28,45 @@ std::string unusable(const StateInput& state, const RoadInput& road, bool& dropp
   return "";
 }
 
+// `from` from arc length `s` on, as a degraded plan starting there (times from there).
+void move_plan(const PreviewManoeuvre& from, double s, PreviewManoeuvre& to) {
+  to.status = PlanStatus::kDegraded;
+  std::size_t first = 0;
+  while (first + 2 < from.size() && from.s[first + 1] <= s) ++first;
+  const std::size_t count = from.size() - first;
+  to.resize(count);  // within the capacity of a full plan: no allocation
+  auto copy = [&](const std::vector<double>& a, std::vector<double>& b) {
+    std::copy(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), b.begin());
+  };
+  for (auto [a, b] : {std::pair{&from.s, &to.s},
+                      {&from.t, &to.t},
+                      {&from.u, &to.u},
+                      {&from.a_x, &to.a_x},
+                      {&from.j_x, &to.j_x},
+                      {&from.omega_psi, &to.omega_psi},
+                      {&from.a_psi, &to.a_psi},
+                      {&from.j_psi, &to.j_psi},
+                      {&from.phi, &to.phi},
+                      {&from.omega_phi, &to.omega_phi},
+                      {&from.n, &to.n},
+                      {&from.alpha, &to.alpha},
+                      {&from.kappa, &to.kappa},
+                      {&from.b_left, &to.b_left},
+                      {&from.b_right, &to.b_right},
+                      {&from.envelope_excess, &to.envelope_excess},
+                      {&from.adherence_excess, &to.adherence_excess}}) {
+    copy(*a, *b);
+  }
+  const double t0 = to.t[0];
+  for (double& t : to.t) t -= t0;
+  to.s[0] = std::max(to.s[0], std::min(s, to.s[1]));
+}
+
 }  // namespace
 
 CurveWarningFunction::CurveWarningFunction(const CwOptions& options, SolveBudget budget)
     : planner_(options.planner, options.vehicle, options.rider, options.friction),
-      warning_(options.warning) {
+      warning_(options.warning, options.rider.ax_brake_max) {
   if (budget == SolveBudget::kUntimed) {
     planner_.remove_time_caps();
   } else {
@@ -38,39 +74,68 @@ CurveWarningFunction::CurveWarningFunction(const CwOptions& options, SolveBudget
     planner_.set_max_solve_time(
         std::min(options.planner.max_solve_time, 0.8 * (1.0 / options.plan_rate)));
   }
+  last_plan_.resize(static_cast<std::size_t>(options.planner.nodes));
+  moved_plan_.resize(static_cast<std::size_t>(options.planner.nodes));
+  last_plan_.status = PlanStatus::kFailed;
 }
 
 StepOutput CurveWarningFunction::step(double now, const StateInput& state, const RoadInput& road) {
   StepOutput out;
+  if (!prepare(state, road, out)) return out;
+  plan();
+  return finish(now);
+}
+
+double CurveWarningFunction::ride_to(const StateInput& state) {
+  if (ridden_stamp_ != 0 && state.stamp_ns > ridden_stamp_) {
+    ridden_ += state.state.speed *
+               runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - ridden_stamp_));
+  }
+  ridden_stamp_ = std::max(ridden_stamp_, state.stamp_ns);
+  return ridden_;
+}
+
+RoadAhead CurveWarningFunction::moved_road(const StateInput& state, const RoadInput& road,
+                                           double s) const {
+  RoadAhead ahead = road.ahead;
+  ahead.s = s;
+  ahead.offset = 0.0;
+  // The road ahead was matched from the state of its stamp; the vehicle has moved on since (by at
+  // most half the road ahead, so that enough is left to plan on).
+  if (road.stamp_ns != 0 && state.stamp_ns > road.stamp_ns) {
+    ahead.offset =
+        std::clamp(state.state.speed *
+                       runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - road.stamp_ns)),
+                   0.0, 0.5 * ahead.length());
+    if (ahead.distance_to_next_curve > 0.0) {
+      ahead.distance_to_next_curve = std::max(0.0, ahead.distance_to_next_curve - ahead.offset);
+    }
+  }
+  return ahead;
+}
+
+bool CurveWarningFunction::prepare(const StateInput& state, const RoadInput& road,
+                                   StepOutput& out) {
+  out = StepOutput{};
   const std::string why = unusable(state, road, out.dropped);
   if (!why.empty()) {
     out.warning = warning_.unavailable(why);
     out.health = {HealthState::kDegraded, why};
-    return out;
+    return false;
   }
+  road_ = moved_road(state, road, ride_to(state));
+  state_ = state.state;
+  return true;
+}
 
-  const double speed = state.state.speed;
-  if (ridden_stamp_ != 0 && state.stamp_ns > ridden_stamp_) {
-    ridden_ += speed * runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - ridden_stamp_));
-  }
-  ridden_stamp_ = state.stamp_ns;
-  road_ = road.ahead;
-  road_.s = ridden_;
-  road_.offset = 0.0;
-  // The road ahead was matched from the state of its stamp; the vehicle has moved on since (by at
-  // most half the road ahead, so that enough is left to plan on).
-  if (road.stamp_ns != 0 && state.stamp_ns > road.stamp_ns) {
-    road_.offset = std::clamp(
-        speed * runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - road.stamp_ns)), 0.0,
-        0.5 * road_.length());
-    if (road_.distance_to_next_curve > 0.0) {
-      road_.distance_to_next_curve = std::max(0.0, road_.distance_to_next_curve - road_.offset);
-    }
-  }
+void CurveWarningFunction::plan() { plan_ = &planner_.plan(state_, road_); }
 
-  const PreviewManoeuvre& plan = planner_.plan(state.state, road_);
+StepOutput CurveWarningFunction::finish(double now) {
+  StepOutput out;
+  const PreviewManoeuvre& plan = *plan_;
   out.plan = &plan;
-  out.warning = warning_.update(now, plan, speed, road_);
+  out.warning = warning_.update(now, plan, state_.speed, road_);
+  if (plan.status != PlanStatus::kFailed) last_plan_ = plan;  // same size: no allocation
   switch (plan.status) {
     case PlanStatus::kOk:
       out.health = {HealthState::kOk, ""};
@@ -82,6 +147,26 @@ StepOutput CurveWarningFunction::step(double now, const StateInput& state, const
       out.health = {HealthState::kDegraded, "no valid preview manoeuvre"};
       break;
   }
+  return out;
+}
+
+StepOutput CurveWarningFunction::overrun(double now, const StateInput& state,
+                                         const RoadInput& road) {
+  StepOutput out;
+  const std::string why = unusable(state, road, out.dropped);
+  if (!why.empty()) {
+    out.warning = warning_.unavailable(why);
+    out.health = {HealthState::kDegraded, why};
+    return out;
+  }
+  const double s = ride_to(state);
+  if (last_plan_.status == PlanStatus::kFailed) {
+    out.warning = warning_.update(now, last_plan_, state.state.speed, road_);
+  } else {
+    move_plan(last_plan_, s, moved_plan_);
+    out.warning = warning_.update(now, moved_plan_, state.state.speed, moved_road(state, road, s));
+  }
+  out.health = {HealthState::kDegraded, "planning overran its period: judged on the last plan"};
   return out;
 }
 

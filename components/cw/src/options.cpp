@@ -39,9 +39,14 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.nodes = static_cast<int>(planner.integer("nodes", 101, 1001));
   p.min_horizon = planner.number("min_horizon", 20.0, 2000.0);
   p.horizon_time = planner.number("horizon_time", 1.0, 60.0);
+  p.max_step_time = planner.number("max_step_time", 0.01, 1.0);
   p.envelope_use = planner.number("envelope_use", 0.5, 0.995);
   p.jerk_weight = planner.number("jerk_weight", 0.0, 100.0);
   p.excess_weight = planner.number("excess_weight", 1.0, 1e6);
+  p.adherence_weight = planner.number("adherence_weight", 1.0, 1e7);
+  p.initial_roll_weight = planner.number("initial_roll_weight", 1e-4, 100.0);
+  p.min_roll_std = planner.number("min_roll_std", 1e-3, 0.5);
+  p.roll_rate_std = planner.number("roll_rate_std", 1e-3, 2.0);
   p.jerk_bound_factor = planner.number("jerk_bound_factor", 1.01, 20.0);
   p.lane_margin = planner.number("lane_margin", 0.0, 5.0);
   p.min_speed = planner.number("min_speed", 0.1, 20.0);
@@ -51,8 +56,12 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.recovery_time = planner.number("recovery_time", 0.1, 10.0);
   p.max_solve_time = planner.number("max_solve_time", 0.005, 10.0);
   p.max_cold_solve_time = planner.number("max_cold_solve_time", 0.005, 60.0);
+  p.restart_after = static_cast<int>(planner.integer("restart_after", 1, 100));
   p.max_iterations = static_cast<int>(planner.integer("max_iterations", 1, 10000));
   p.tolerance = planner.number("tolerance", 1e-10, 1e-1);
+  if (p.adherence_weight <= p.excess_weight) {
+    throw ConfigError(planner.where("adherence_weight") + ": must be above planner.excess_weight");
+  }
   if (p.min_speed >= p.max_speed) {
     throw ConfigError(planner.where("min_speed") + ": must be below planner.max_speed");
   }
@@ -68,11 +77,17 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.imminent_jerk = warning.number("imminent_jerk", -50.0, -0.1);
   w.hysteresis = warning.number("hysteresis", 0.0, 20.0);
   w.hold_time = warning.number("hold_time", 0.0, 10.0);
-  w.imminent_excess = warning.number("imminent_excess", 0.0, 10.0);
+  w.imminent_excess = warning.number("imminent_excess", 1e-3, 10.0);
+  w.excess_recovery_time = warning.number("excess_recovery_time", 0.0, 5.0);
   w.excess_horizon = warning.number("excess_horizon", 0.1, 30.0);
+  w.imminent_adherence = warning.number("imminent_adherence", 1e-3, 10.0);
   w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
   w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
   w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);
+  w.stale_plan_fraction = warning.number("stale_plan_fraction", 0.01, 1.0);
+  w.stale_cautionary_braking = warning.number("stale_cautionary_braking", 0.05, 5.0);
+  w.stale_imminent_braking = warning.number("stale_imminent_braking", 0.05, 5.0);
+  w.min_speed = warning.number("min_speed", 0.0, 30.0);
   if (warning.has("curve_curvature")) {
     throw ConfigError(warning.where("curve_curvature") +
                       ": moved to road/road.yaml, ahead.curve_curvature (the road decides what "
@@ -80,6 +95,14 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   }
   if (w.imminent_jerk >= w.cautionary_jerk) {
     throw ConfigError(warning.where("imminent_jerk") + ": must be below warning.cautionary_jerk");
+  }
+  if (w.excess_horizon <= w.excess_recovery_time) {
+    throw ConfigError(warning.where("excess_horizon") +
+                      ": must be above warning.excess_recovery_time");
+  }
+  if (w.stale_imminent_braking <= w.stale_cautionary_braking) {
+    throw ConfigError(warning.where("stale_imminent_braking") +
+                      ": must be above warning.stale_cautionary_braking");
   }
   if (w.full_risk_jerk >= w.imminent_jerk) {
     throw ConfigError(warning.where("full_risk_jerk") + ": must be below warning.imminent_jerk");

@@ -54,8 +54,13 @@ StageSparsity::StageSparsity(const StageParameters& stage) {
       }
     }
   }
+  // The soft initial roll and roll rate add to these diagonal entries at node 0.
+  hessian[kRoll][kRoll] = hessian[kRollRate][kRollRate] = true;
   for (int i = 0; i < kNodeStates; ++i) {
     for (int j = 0; j < kNodeVariables; ++j) defect_row_nonzeros[i] += in_defect_row(*this, i, j);
+  }
+  for (const int row : kTerminalRows) {
+    for (int j = 0; j < kNodeVariables; ++j) terminal_nonzeros += jacobian[kOutDynamics + row][j];
   }
   for (int c = 0; c < kPathConstraints; ++c) {
     for (int j = 0; j < kNodeVariables; ++j) path_row_nonzeros[c] += jacobian[kOutEnvelope + c][j];
@@ -68,13 +73,15 @@ StageSparsity::StageSparsity(const StageParameters& stage) {
 NlpDimensions::NlpDimensions(int node_count, const StageSparsity& sparsity)
     : nodes(node_count),
       variables(kNodeVariables * node_count),
-      constraints(kNodeStates * (node_count - 1) + kPathConstraints * node_count),
+      constraints(kNodeStates * (node_count - 1) + kPathConstraints * node_count +
+                  kTerminalConstraints),
       hessian_nonzeros(sparsity.hessian_nonzeros * node_count) {
   int per_interval = 0;
   for (const int row : sparsity.defect_row_nonzeros) per_interval += 2 * row;
   int per_node = 0;
   for (const int row : sparsity.path_row_nonzeros) per_node += row;
-  jacobian_nonzeros = per_interval * (node_count - 1) + per_node * node_count;
+  jacobian_nonzeros =
+      per_interval * (node_count - 1) + per_node * node_count + sparsity.terminal_nonzeros;
 }
 
 PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
@@ -112,11 +119,14 @@ bool PreviewNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numb
                                  Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   std::copy_n(data_.lower.data(), n, x_l);
   std::copy_n(data_.upper.data(), n, x_u);
-  const int defects = kNodeStates * (dims_.nodes - 1);
+  const int defects = path_offset();
+  const int path = kPathConstraints * dims_.nodes;
   std::fill_n(g_l, defects, 0.0);
   std::fill_n(g_u, defects, 0.0);
-  std::fill_n(g_l + defects, m - defects, -kInfinity);
-  std::fill_n(g_u + defects, m - defects, 1.0);
+  std::fill_n(g_l + defects, path, -kInfinity);
+  std::fill_n(g_u + defects, path, 1.0);
+  std::fill_n(g_l + terminal_offset(), m - terminal_offset(), 0.0);
+  std::fill_n(g_u + terminal_offset(), m - terminal_offset(), 0.0);
   return true;
 }
 
@@ -162,6 +172,10 @@ bool PreviewNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
     obj_value +=
         trapezoid_weight(k) * stage_values_[static_cast<std::size_t>(k * kStageOutputs + kOutCost)];
   }
+  const double roll_error = x[kRoll] - data_.roll;
+  const double rate_error = x[kRollRate] - data_.roll_rate;
+  obj_value += data_.roll_weight * roll_error * roll_error +
+               data_.roll_rate_weight * rate_error * rate_error;
   return true;
 }
 
@@ -173,6 +187,8 @@ bool PreviewNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
     const double* row = stage_jacobians_.data() + (k * kStageOutputs + kOutCost) * kNodeVariables;
     for (int j = 0; j < kNodeVariables; ++j) grad_f[k * kNodeVariables + j] = weight * row[j];
   }
+  grad_f[kRoll] += 2.0 * data_.roll_weight * (x[kRoll] - data_.roll);
+  grad_f[kRollRate] += 2.0 * data_.roll_rate_weight * (x[kRollRate] - data_.roll_rate);
   return true;
 }
 
@@ -189,11 +205,13 @@ bool PreviewNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt:
       g[k * kNodeStates + i] = x1[i] - x0[i] - half * (f0[i] + f1[i]);
     }
   }
-  double* path = g + kNodeStates * (dims_.nodes - 1);
+  double* path = g + path_offset();
   for (int k = 0; k < dims_.nodes; ++k) {
     const double* values = stage_values_.data() + k * kStageOutputs + kOutEnvelope;
     std::copy_n(values, kPathConstraints, path + k * kPathConstraints);
   }
+  const double* last = stage_values_.data() + (dims_.nodes - 1) * kStageOutputs + kOutDynamics;
+  for (int r = 0; r < kTerminalConstraints; ++r) g[terminal_offset() + r] = last[kTerminalRows[r]];
   return true;
 }
 
@@ -221,6 +239,13 @@ bool PreviewNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ip
           iRow[e] = defects + k * kPathConstraints + c;
           jCol[e++] = k * kNodeVariables + j;
         }
+      }
+    }
+    for (int r = 0; r < kTerminalConstraints; ++r) {
+      for (int j = 0; j < kNodeVariables; ++j) {
+        if (!sparsity_.jacobian[kOutDynamics + kTerminalRows[r]][j]) continue;
+        iRow[e] = terminal_offset() + r;
+        jCol[e++] = (dims_.nodes - 1) * kNodeVariables + j;
       }
     }
     return true;
@@ -253,6 +278,13 @@ bool PreviewNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ip
       }
     }
   }
+  const double* last = stage_jacobians_.data() + (dims_.nodes - 1) * kStageOutputs * kNodeVariables;
+  for (const int row : kTerminalRows) {
+    const double* derivatives = last + (kOutDynamics + row) * kNodeVariables;
+    for (int j = 0; j < kNodeVariables; ++j) {
+      if (sparsity_.jacobian[kOutDynamics + row][j]) values[e++] = derivatives[j];
+    }
+  }
   return true;
 }
 
@@ -273,7 +305,7 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
     return true;
   }
   const double half = 0.5 * data_.ds;
-  const int defects = kNodeStates * (dims_.nodes - 1);
+  const int defects = path_offset();
   double weights[kStageOutputs];
   Ad2* z = second_order_->z;
   Ad2* out = second_order_->out;
@@ -291,6 +323,11 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
     for (int c = 0; c < kPathConstraints; ++c) {
       weights[kOutEnvelope + c] = lambda[defects + k * kPathConstraints + c];
     }
+    if (k + 1 == dims_.nodes) {
+      for (int r = 0; r < kTerminalConstraints; ++r) {
+        weights[kOutDynamics + kTerminalRows[r]] += lambda[terminal_offset() + r];
+      }
+    }
 
     const double* zk = x + k * kNodeVariables;
     for (int j = 0; j < kNodeVariables; ++j) {
@@ -306,7 +343,11 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
     }
     for (int i = 0; i < kNodeVariables; ++i) {
       for (int j = 0; j <= i; ++j) {
-        if (sparsity_.hessian[i][j]) values[e++] = lagrangian.derivatives()(i).derivatives()(j);
+        if (!sparsity_.hessian[i][j]) continue;
+        double value = lagrangian.derivatives()(i).derivatives()(j);
+        if (k == 0 && i == j && i == kRoll) value += 2.0 * obj_factor * data_.roll_weight;
+        if (k == 0 && i == j && i == kRollRate) value += 2.0 * obj_factor * data_.roll_rate_weight;
+        values[e++] = value;
       }
     }
   }

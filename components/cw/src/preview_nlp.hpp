@@ -2,9 +2,12 @@
 // Ipopt TNLP. Sized once for a node count; every solve only rewrites the problem data and the
 // starting point held in its workspace, so a solve allocates nothing of its own.
 //
-// Variables: z_k (11 values, see kNodeVariables) for nodes k = 0..N, stacked node after node.
+// Variables: z_k (12 values, see kNodeVariables) for nodes k = 0..N, stacked node after node.
 // Constraints: the 8 trapezoidal defects of each interval k = 0..N-1, then the 5 path
-// constraints (4 envelope sides, friction ellipse, each <= 1 + envelope excess) of each node.
+// constraints (4 envelope sides <= 1 + envelope excess, friction ellipse <= 1 + adherence
+// excess) of each node, then the terminal rows: at node N the roll acceleration and the heading's
+// change along the lane are 0, so the plan ends in a steady turn on the road's own curvature
+// (Eq. 11), not merely with zero rates.
 #pragma once
 
 #include <IpTNLP.hpp>
@@ -24,15 +27,20 @@ struct StageSparsity {
   bool hessian[kNodeVariables][kNodeVariables] = {};  // lower triangle used
   int defect_row_nonzeros[kNodeStates] = {};          // per defect row, for one of its two nodes
   int path_row_nonzeros[kPathConstraints] = {};
-  int hessian_nonzeros = 0;  // per node
+  int hessian_nonzeros = 0;   // per node
+  int terminal_nonzeros = 0;  // of the terminal rows, all at the last node
 
   explicit StageSparsity(const StageParameters& stage);
 };
 
+// The dynamics rows held at 0 at the last node (see above).
+inline constexpr int kTerminalRows[] = {kRollRate, kHeading};
+inline constexpr int kTerminalConstraints = 2;
+
 struct NlpDimensions {
   int nodes = 0;        // N + 1
-  int variables = 0;    // 10 (N + 1)
-  int constraints = 0;  // 8 N + 5 (N + 1)
+  int variables = 0;    // 12 (N + 1)
+  int constraints = 0;  // 8 N + 5 (N + 1) + 2
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;
 
@@ -45,6 +53,12 @@ struct NlpData {
   double ds = 1.0;                   // node spacing [m]
   std::vector<double> kappa;         // per node [1/m]
   std::vector<double> lower, upper;  // variable bounds, per variable
+  // The measured roll and roll rate are soft at node 0 (noisy and biased: hang-off, IMU
+  // mounting, fusion): cost = roll_weight (phi_0 - roll)^2 + roll_rate_weight (omega_0 - ...)^2.
+  double roll = 0.0;              // measured [rad]
+  double roll_rate = 0.0;         // measured [rad/s]
+  double roll_weight = 0.0;       // [1/rad^2]
+  double roll_rate_weight = 0.0;  // [s^2/rad^2]
 };
 
 // Primal-dual point: the starting point before a solve, the solution after it.
@@ -114,6 +128,8 @@ class PreviewNlp : public Ipopt::TNLP {
 
  private:
   double trapezoid_weight(int node) const;
+  int path_offset() const { return kNodeStates * (dims_.nodes - 1); }
+  int terminal_offset() const { return path_offset() + kPathConstraints * dims_.nodes; }
 
   StageSparsity sparsity_;
   NlpDimensions dims_;

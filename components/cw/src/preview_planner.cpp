@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -49,6 +50,9 @@ struct PreviewPlanner::Impl {
   GridPoint warm;  // where the next solve starts: the last plan, or a capped solve's iterate
 
   PreviewManoeuvre result;
+  int unconverged_in_a_row = 0;  // solves since the last converged one [-]
+  // Workspace of the comfortable speed profile over the road ahead's samples [m/s].
+  std::vector<double> comfortable;
 
   Impl(const PlannerOptions& o, const VehicleParameters& vehicle, const RiderProfile& rider,
        const FrictionLimits& friction)
@@ -61,6 +65,7 @@ struct PreviewPlanner::Impl {
     stage.weights.envelope = 1.0 / (14.0 * use * use * use * use);
     stage.weights.jerk = options.jerk_weight;
     stage.weights.excess = options.excess_weight;
+    stage.weights.adherence = options.adherence_weight;
 
     nlp = new detail::PreviewNlp(options.nodes, stage);
     nlp->data().stage = &stage;
@@ -101,6 +106,23 @@ struct PreviewPlanner::Impl {
     return app;
   }
 
+  // The fastest speed at each sample of the road ahead from which the rider can still slow
+  // comfortably for everything after it: the comfortable cornering speed of each sample, lowered
+  // by comfortable braking towards the slower samples beyond. The road ahead's end asks nothing.
+  void comfortable_profile(const RoadAhead& road) {
+    const auto& rider = stage.rider;
+    comfortable.resize(road.kappa.size());
+    double next = std::numeric_limits<double>::infinity();
+    for (std::size_t i = road.kappa.size(); i-- > 0;) {
+      const double curvature = std::abs(road.kappa[i]);
+      const double corner = curvature > 1e-6
+                                ? std::sqrt(options.envelope_use * rider.ay_max / curvature)
+                                : std::numeric_limits<double>::infinity();
+      next = std::min(corner, std::sqrt(next * next + 2.0 * rider.ax_brake_max * road.spacing));
+      comfortable[i] = next;
+    }
+  }
+
   void set_problem(const VehicleState& state, const RoadAhead& road, double ds) {
     auto& data = nlp->data();
     data.ds = ds;
@@ -128,6 +150,7 @@ struct PreviewPlanner::Impl {
       lo[kJerk] = -jx, hi[kJerk] = jx;
       lo[kYawJerk] = -jpsi, hi[kYawJerk] = jpsi;
       lo[kEnvelopeExcess] = 0.0, hi[kEnvelopeExcess] = 10.0;
+      lo[kAdherenceExcess] = 0.0, hi[kAdherenceExcess] = 10.0;
 
       double left = sample_at(road.b_left, road.spacing, road.offset + d) - options.lane_margin;
       double right = sample_at(road.b_right, road.spacing, road.offset + d) + options.lane_margin;
@@ -137,39 +160,57 @@ struct PreviewPlanner::Impl {
       hi[kOffset] = std::max(left, state.offset + blend * (left - state.offset));
     }
 
-    // Eq. 3: the initial state is the measured one (clamped into the outer bounds).
+    // Eq. 3: the initial state is the measured one (clamped into the outer bounds), except roll
+    // and roll rate, which are soft (NlpData): a biased roll must not make the plan jerk.
     double* lo0 = data.lower.data();
     double* hi0 = data.upper.data();
-    const double initial[kNodeStates] = {state.roll_rate, state.roll,   state.yaw_rate,
-                                         state.yaw_accel, state.speed,  state.accel_x,
-                                         state.offset,    state.heading};
     for (int i = 0; i < kNodeStates; ++i) {
-      lo0[i] = hi0[i] = std::clamp(initial[i], lo0[i], hi0[i]);
+      if (i == kRoll || i == kRollRate) continue;
+      lo0[i] = hi0[i] =
+          std::clamp(initial_state(state)[static_cast<std::size_t>(i)], lo0[i], hi0[i]);
     }
-    // Eq. 11: steady motion at the lane centre at the horizon's end.
+    const double roll_std = std::max(state.roll_std, options.min_roll_std);
+    data.roll = std::clamp(state.roll, lo0[kRoll], hi0[kRoll]);
+    data.roll_rate = std::clamp(state.roll_rate, lo0[kRollRate], hi0[kRollRate]);
+    data.roll_weight = options.initial_roll_weight / (roll_std * roll_std);
+    data.roll_rate_weight =
+        options.initial_roll_weight / (options.roll_rate_std * options.roll_rate_std);
+
+    // Eq. 11: steady motion at the lane centre at the horizon's end (the terminal rows of the NLP
+    // make it steady on the road's curvature there), no faster than lets the rider slow
+    // comfortably for what the road ahead holds beyond the horizon, or than braking at the
+    // adherence limit from the initial speed can reach.
     double* loN = data.lower.data() + (nodes - 1) * kNodeVariables;
     double* hiN = data.upper.data() + (nodes - 1) * kNodeVariables;
-    for (const int i : {kRollRate, kYawAccel, kAccel, kOffset, kHeading}) loN[i] = hiN[i] = 0.0;
+    for (const int i : {kRollRate, kAccel, kOffset, kHeading}) loN[i] = hiN[i] = 0.0;
+    comfortable_profile(road);
+    const double horizon = (nodes - 1) * ds;
+    const double beyond = sample_at(comfortable, road.spacing, road.offset + horizon);
+    const double reachable = std::sqrt(
+        std::max(0.0, state.speed * state.speed - 2.0 * 0.9 * stage.friction.ax_max * horizon));
+    hiN[kSpeed] = std::clamp(std::max(beyond, reachable + 1.0), loN[kSpeed], hiN[kSpeed]);
   }
 
-  // A guess that respects the envelope: the initial speed capped by the comfortable cornering
-  // speed and by comfortable braking towards it, steady cornering on each node's curvature.
-  void cold_start(const VehicleState& state, double ds) {
+  static std::array<double, kNodeStates> initial_state(const VehicleState& state) {
+    std::array<double, kNodeStates> x{};
+    x[kRollRate] = state.roll_rate, x[kRoll] = state.roll, x[kYawRate] = state.yaw_rate;
+    x[kYawAccel] = state.yaw_accel, x[kSpeed] = state.speed, x[kAccel] = state.accel_x;
+    x[kOffset] = state.offset, x[kHeading] = state.heading;
+    return x;
+  }
+
+  // A guess that respects the envelope: the initial speed capped by the comfortable speed
+  // profile, steady cornering on each node's curvature; roll and its rate as measured at node 0.
+  void cold_start(const VehicleState& state, const RoadAhead& road, double ds) {
     auto& x = nlp->point().x;
     const int nodes = nlp->dims().nodes;
-    const auto& rider = stage.rider;
-    const double use = options.envelope_use;
-    std::vector<double>& kappa = nlp->data().kappa;
+    const std::vector<double>& kappa = nlp->data().kappa;
+    const double* hi = nlp->data().upper.data();
     for (int k = 0; k < nodes; ++k) {
-      const double curvature = std::abs(kappa[static_cast<std::size_t>(k)]);
-      const double corner = curvature > 1e-6 ? std::sqrt(use * rider.ay_max / curvature) : 1e9;
+      const double limit = std::min(sample_at(comfortable, road.spacing, road.offset + k * ds),
+                                    hi[k * kNodeVariables + kSpeed]);
       x[static_cast<std::size_t>(k * kNodeVariables + kSpeed)] =
-          std::clamp(std::min(state.speed, corner), options.min_speed, options.max_speed);
-    }
-    for (int k = nodes - 2; k >= 0; --k) {
-      double& u = x[static_cast<std::size_t>(k * kNodeVariables + kSpeed)];
-      const double next = x[static_cast<std::size_t>((k + 1) * kNodeVariables + kSpeed)];
-      u = std::min(u, std::sqrt(next * next + 2.0 * 0.7 * rider.ax_brake_max * ds));
+          std::clamp(std::min(state.speed, limit), options.min_speed, options.max_speed);
     }
     for (int k = 0; k < nodes; ++k) {
       double* z = x.data() + k * kNodeVariables;
@@ -186,6 +227,7 @@ struct PreviewPlanner::Impl {
       z[kJerk] = 0.0;
       z[kYawJerk] = 0.0;
       z[kEnvelopeExcess] = 0.0;
+      z[kAdherenceExcess] = 0.0;
     }
     nlp->point().has_multipliers = false;
   }
@@ -243,6 +285,7 @@ struct PreviewPlanner::Impl {
       result.alpha[i] = z[kHeading];
       result.kappa[i] = data.kappa[i];
       result.envelope_excess[i] = z[kEnvelopeExcess];
+      result.adherence_excess[i] = z[kAdherenceExcess];
       result.b_left[i] =
           data.upper[static_cast<std::size_t>(k * kNodeVariables + kOffset)] + options.lane_margin;
       result.b_right[i] =
@@ -251,25 +294,37 @@ struct PreviewPlanner::Impl {
     result.cost = point.objective;
   }
 
+  // The horizon for `speed` (see PlannerOptions) before the road ahead's length limits it [m].
+  double wanted_horizon(double speed) const {
+    const double u = std::max(speed, options.min_speed);
+    return std::min(std::max(options.min_horizon, options.horizon_time * u),
+                    options.max_step_time * u * (nlp->dims().nodes - 1));
+  }
+
   const PreviewManoeuvre& plan(const VehicleState& state, const RoadAhead& road) {
     const auto started = std::chrono::steady_clock::now();
-    const double horizon =
-        std::min(std::max(options.min_horizon, options.horizon_time * state.speed), road.length());
     result.iterations = 0;
-    if (road.kappa.size() < 2 || horizon < 0.5 * options.min_horizon ||
+    const double wanted = wanted_horizon(state.speed);
+    const double horizon = std::min(wanted, road.length());
+    if (road.kappa.size() < 2 || horizon < 0.5 * wanted ||
         road.b_left.size() != road.kappa.size() || road.b_right.size() != road.kappa.size()) {
       return fail(started);
     }
     const double ds = horizon / (nlp->dims().nodes - 1);
     set_problem(state, road, ds);
 
+    if (unconverged_in_a_row >= options.restart_after) warm.valid = false;
     const bool warm_start = warm.valid;
     if (warm_start) {
       shift(warm, road.s, ds, nlp->point());
+      const auto measured = initial_state(state);
       const double* lo = nlp->data().lower.data();
-      std::copy_n(lo, kNodeStates, nlp->point().x.data());  // the measured initial state
+      for (int i = 0; i < kNodeStates; ++i) {
+        nlp->point().x[static_cast<std::size_t>(i)] =
+            i == kRoll || i == kRollRate ? measured[static_cast<std::size_t>(i)] : lo[i];
+      }
     } else {
-      cold_start(state, ds);
+      cold_start(state, road, ds);
     }
 
     nlp->reset_solution();
@@ -289,6 +344,7 @@ struct PreviewPlanner::Impl {
 
     const bool converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
                                                      status == Ipopt::Solved_To_Acceptable_Level);
+    unconverged_in_a_row = converged ? 0 : unconverged_in_a_row + 1;
     if (converged || nlp->iterate_usable()) {
       warm = GridPoint{nlp->point(), road.s, ds, true};
     }
@@ -321,7 +377,7 @@ struct PreviewPlanner::Impl {
 
 void PreviewManoeuvre::resize(std::size_t nodes) {
   for (auto* series : {&s, &t, &u, &a_x, &j_x, &omega_psi, &a_psi, &j_psi, &phi, &omega_phi, &n,
-                       &alpha, &kappa, &b_left, &b_right, &envelope_excess}) {
+                       &alpha, &kappa, &b_left, &b_right, &envelope_excess, &adherence_excess}) {
     series->assign(nodes, 0.0);
   }
 }

@@ -31,7 +31,11 @@ using vehicle::VehicleParameters;
 // (0 inside). Heavily penalised, so it is 0 whenever the rider can still be comfortable; it keeps
 // the OCP feasible when the rider is already too fast for the curve [-] >= 0.
 inline constexpr int kEnvelopeExcess = vehicle::kModelVariables;
-inline constexpr int kNodeVariables = kEnvelopeExcess + 1;
+// Slack of the friction ellipse (Eq. 9), its own: leaving the envelope must not buy the right to
+// leave adherence. Penalised far above the envelope's excess, so it is 0 unless the measured state
+// is already beyond adherence or no plan within it exists at all [-] >= 0.
+inline constexpr int kAdherenceExcess = kEnvelopeExcess + 1;
+inline constexpr int kNodeVariables = kAdherenceExcess + 1;
 
 }  // namespace aras::cw
 
@@ -49,9 +53,10 @@ inline constexpr int kPathConstraints = kEnvelopeSides + 1;
 // time term standing for the paper's -u (over a horizon of fixed length, maximising speed is
 // minimising time), so every weight is relative to one second of travel.
 struct StageWeights {
-  double envelope = 0.0;  // W_a = envelope * sum over sides of max(side, 0)^4 [-]
-  double jerk = 0.0;      // W_j(j) = jerk * ((j/j_c)^2 + (j/j_c)^6) / 2 [-]
-  double excess = 0.0;    // per second and envelope unit beyond the envelope (exact penalty) [-]
+  double envelope = 0.0;   // W_a = envelope * sum over sides of max(side, 0)^4 [-]
+  double jerk = 0.0;       // W_j(j) = jerk * ((j/j_c)^2 + (j/j_c)^6) / 2 [-]
+  double excess = 0.0;     // per second and envelope unit beyond the envelope (exact penalty) [-]
+  double adherence = 0.0;  // per second and unit beyond the friction ellipse (exact penalty) [-]
 };
 
 struct StageParameters {
@@ -89,17 +94,18 @@ void stage_outputs(const StageParameters& p, const T* z, double kappa, T* out) {
     envelope_cost += positive_quartic(sides[i]);
     out[kOutEnvelope + i] = sides[i] - z[kEnvelopeExcess];
   }
-  // The adherence limit shares the slack: a plan that must exceed it is a plan the rider cannot
-  // ride, and says so through the excess instead of through an infeasible solve.
+  // A plan that must exceed adherence says so through its own slack instead of an infeasible
+  // solve: the warning calls it IMMINENT with that reason.
   const T ax_ratio = z[kAccel] / p.friction.ax_max;
   const T ay_ratio = a_y / p.friction.ay_max;
-  out[kOutFriction] = ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kEnvelopeExcess];
+  out[kOutFriction] = ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kAdherenceExcess];
 
   const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
-  out[kOutCost] = dt_ds * (1.0 + p.weights.envelope * envelope_cost +
-                           p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
-                                             jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
-                           p.weights.excess * z[kEnvelopeExcess]);
+  out[kOutCost] =
+      dt_ds * (1.0 + p.weights.envelope * envelope_cost +
+               p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
+                                 jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
+               p.weights.excess * z[kEnvelopeExcess] + p.weights.adherence * z[kAdherenceExcess]);
 }
 
 }  // namespace aras::cw::detail

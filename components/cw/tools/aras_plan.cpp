@@ -206,7 +206,7 @@ int run(const Arguments& args) {
 
   aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
                                    options.friction);
-  aras::cw::CurveWarning warning(options.warning);
+  aras::cw::CurveWarning warning(options.warning, options.rider.ax_brake_max);
 
   const aras::road::LanePosition start{&road, aras::road::default_lane(road, args.s0), args.s0};
   const double approach = args.approach.value_or(0.0);

@@ -1,9 +1,17 @@
-// The warning logic of paper 2.2: the rider is faster than the safe-optimal preview when the
-// plan's first values of longitudinal jerk turn sharply negative. The initial jerk is the risk
+// The warning logic of paper 2.2: when the rider goes faster than the preview manoeuvre allows,
+// the plan's first seconds of longitudinal jerk turn sharply negative. The initial jerk is the risk
 // measure of the shared warning-level filter (thresholds for CAUTIONARY and IMMINENT, hysteresis
-// and hold time against chattering); a plan that must leave the rider's envelope is IMMINENT
-// whatever its jerk. A rider already slowing as the plan does sees a gentle initial jerk, so gets
-// no warning.
+// and hold time against chattering). The warning is about what the rider must change, never about
+// where the rider already is: a rider already braking enough sees a positive initial jerk and no
+// warning, and a plan that must leave the rider's envelope or the tyres' adherence is IMMINENT
+// only for what it must add to the measured state, not for the state itself. A curve warning
+// needs a curve: with none inside the plan's horizon it says NONE, with the reason when the rider
+// is past the envelope on a straight.
+//
+// A plan that is only the last converged one shifted (the solver overran or failed) is judged by
+// the speed it asked for ahead against the rider's current speed, may raise the level but not
+// lower it, and ages out: UNAVAILABLE once no plan has converged for unavailable_after, or once the
+// vehicle has ridden past stale_plan_fraction of the last converged plan.
 #pragma once
 
 #include <string>
@@ -22,13 +30,26 @@ struct WarningOptions {
   double imminent_jerk = -5.0;    // initial jerk at or below: IMMINENT [m/s^3] < cautionary
   double hysteresis = 1.0;        // a level clears this far above its threshold [m/s^3] > 0
   double hold_time = 0.5;         // a raised level lasts at least this long [s] >= 0
-  // A plan that must leave the rider's envelope by more than this (envelope units) within the
-  // jerk window's horizon is IMMINENT whatever its jerk [-] > 0.
+  // A plan whose envelope excess must grow by more than this (envelope units) over the measured
+  // state's, between excess_recovery_time and excess_horizon into the plan, is IMMINENT [-] > 0.
   double imminent_excess = 0.05;
-  double excess_horizon = 3.0;       // how far ahead the excess is looked for [s] > 0
+  double excess_recovery_time = 0.5;  // the plan's first seconds are its way out of the state [s]
+  double excess_horizon = 3.0;        // how far ahead the excess is looked for [s] > recovery
+  // A plan whose adherence excess must grow by more than this anywhere past the recovery time is
+  // IMMINENT: it cannot stay inside the friction ellipse [-] > 0.
+  double imminent_adherence = 0.02;
   double recommendation_time = 0.5;  // recommended acceleration: plan a_x this far ahead [s]
   double full_risk_jerk = -8.0;      // initial jerk of a 100 % risk index [m/s^3] < imminent
-  double unavailable_after = 1.0;    // failed plans for this long make the warning UNAVAILABLE [s]
+  double unavailable_after = 1.0;    // no converged plan for this long: UNAVAILABLE [s] >= 0
+  // Once the vehicle is this far along the last converged plan (fraction of its length), a
+  // shifted copy of it is no plan: UNAVAILABLE [-] in (0, 1].
+  double stale_plan_fraction = 0.5;
+  // Judging a shifted plan: the deceleration from the current speed to the plan's slowest point,
+  // as a fraction of the rider's comfortable braking, that gives CAUTIONARY and IMMINENT [-].
+  double stale_cautionary_braking = 0.6;
+  double stale_imminent_braking = 0.75;  // > stale_cautionary_braking
+  // Below this speed a motorcycle is manoeuvring, not cornering: NONE with the reason [m/s] >= 0.
+  double min_speed = 3.0;
 };
 
 struct WarningDecision {
@@ -38,7 +59,9 @@ struct WarningDecision {
   double distance_to_curve = -1.0;  // to the next curve start, 0 inside one, -1 none ahead [m]
   double time_to_curve = -1.0;      // at the current speed, -1 none ahead [s]
   double recommended_accel = 0.0;   // plan a_x after recommendation_time [m/s^2]
-  std::string reason;               // what set the level [-]
+  // What set the level; for NONE, why nothing is judged when that is the case (too slow, no
+  // curve, a degraded plan) [-].
+  std::string reason;
 };
 
 // Initial jerk of a plan: mean of j_x over its first `window` seconds (the first node for 0).
@@ -46,7 +69,8 @@ double initial_jerk(const PreviewManoeuvre& plan, double window);
 
 class CurveWarning {
  public:
-  explicit CurveWarning(const WarningOptions& options);
+  // `comfortable_braking` is the rider's (RiderProfile::ax_brake_max) [m/s^2] > 0.
+  CurveWarning(const WarningOptions& options, double comfortable_braking);
 
   // One plan on its own: its level straight from the thresholds, no history (for one-shot
   // tools). The distance to the next curve is the road ahead's: the digital road alone decides
@@ -54,21 +78,27 @@ class CurveWarning {
   WarningDecision assess(const PreviewManoeuvre& plan, double speed, const RoadAhead& road) const;
 
   // One plan of a sequence at monotonic time `now`: assess() plus hysteresis, hold time,
-  // one-step escalation and holding the level through failed or degraded plans.
+  // one-step escalation, judging degraded plans and ageing them out.
   const WarningDecision& update(double now, const PreviewManoeuvre& plan, double speed,
                                 const RoadAhead& road);
-  // Inputs stale or invalid: UNAVAILABLE until the next update with a plan.
+  // Inputs stale or invalid, or no plan to judge: UNAVAILABLE until the next update with a plan.
   const WarningDecision& unavailable(const std::string& reason);
 
   const WarningDecision& decision() const { return decision_; }
   const WarningOptions& options() const { return options_; }
 
  private:
-  WarningLevel proposal(double jerk, double excess, WarningLevel current) const;
+  // The level a plan calls for before hysteresis and hold, with `current` as the held level.
+  WarningDecision judge(const PreviewManoeuvre& plan, double speed, const RoadAhead& road,
+                        WarningLevel current) const;
 
   WarningOptions options_;
+  double comfortable_braking_;  // [m/s^2]
   warning::LevelFilter filter_;
   WarningDecision decision_;
+  // The last converged plan: when, and the stretch of lane it covered.
+  double last_good_at_ = -1.0;                          // [s], -1 none yet
+  double last_good_start_ = 0.0, last_good_end_ = 0.0;  // [m]
 };
 
 }  // namespace aras::cw

@@ -55,6 +55,9 @@ enum class SolveBudget {
   kUntimed,    // to convergence within planner.max_iterations
 };
 
+// A step is prepare() and finish() on the node's loop with plan() between them, which may run on
+// another thread (the node's worker): while it runs the loop must not touch the function, except
+// through overrun(). step() does the three in a row.
 class CurveWarningFunction {
  public:
   explicit CurveWarningFunction(const CwOptions& options,
@@ -63,10 +66,32 @@ class CurveWarningFunction {
   // One step at time `now` (the node's clock) [s] on the latest sample of each input.
   StepOutput step(double now, const StateInput& state, const RoadInput& road);
 
+  // The step's first part: false when the inputs allow no plan, with `out` the step's whole
+  // result; true when plan() and then finish() are to follow.
+  bool prepare(const StateInput& state, const RoadInput& road, StepOutput& out);
+  // The solve on what prepare() took: touches nothing but the planner and the prepared inputs.
+  void plan();
+  // The step's last part at `now` [s]: the warning and the health verdict of the plan.
+  StepOutput finish(double now);
+
+  // A planning period came while plan() still runs: the rider is judged on the last plan
+  // finish() saw, moved to where the vehicle is now (a degraded plan), so that a too-fast rider is
+  // warned whatever the solver's delay; it ages out to UNAVAILABLE as any degraded plan does.
+  StepOutput overrun(double now, const StateInput& state, const RoadInput& road);
+
  private:
+  // Distance ridden at `state`'s stamp (see ridden_), advancing ridden_ [m].
+  double ride_to(const StateInput& state);
+  // `road` on the plan's s axis at `s`, moved on by the travel since the road's stamp.
+  RoadAhead moved_road(const StateInput& state, const RoadInput& road, double s) const;
+
   PreviewPlanner planner_;
   CurveWarning warning_;
-  RoadAhead road_;  // the road ahead planned on, on the plan's s axis
+  VehicleState state_;                      // the plan's initial state, as prepare() took it
+  RoadAhead road_;                          // the road ahead planned on, on the plan's s axis
+  const PreviewManoeuvre* plan_ = nullptr;  // plan()'s result, until the next plan()
+  // What overrun() judges: the last plan finish() saw, and the same moved to the vehicle.
+  PreviewManoeuvre last_plan_, moved_plan_;
   // The plan's s axis: distance ridden since start (speed integrated over state stamps). The
   // road's own s restarts on every road and runs backwards on lanes driven against it, so it
   // cannot carry the warm start from one plan to the next.

@@ -14,9 +14,14 @@
 namespace aras::cw {
 
 struct PlannerOptions {
-  int nodes = 101;             // collocation nodes, N + 1, >= 101 [-]
-  double min_horizon = 150.0;  // shortest preview horizon [m] > 0
-  double horizon_time = 6.0;   // horizon covers at least this long at the current speed [s]
+  int nodes = 101;  // collocation nodes, N + 1, >= 101 [-]
+  // The horizon: max(min_horizon, horizon_time of travel), long enough that a comfortable stop
+  // and the entry of a curve beyond it fit, but no longer than max_step_time of travel per step
+  // (the roll mode is unstable, and its collocation oscillates on longer steps), and no longer
+  // than the road ahead.
+  double min_horizon = 250.0;  // [m] > 0
+  double horizon_time = 8.0;   // [s] > 0
+  double max_step_time = 0.1;  // travel time per collocation step at the current speed [s] > 0
   // Envelope use (0..1, 1 = on the border) at which, in a steady turn, the comfort penalty's
   // growth balances the gain in travel time: sets the weight of W_a (see stage.hpp). The hard
   // envelope constraint stays at 1.
@@ -25,12 +30,21 @@ struct PlannerOptions {
   // Cost of one second spent one envelope unit beyond the capability envelope, per second of
   // travel: large, so a plan leaves the envelope only when the rider is already too fast [-].
   double excess_weight = 100.0;
-  double jerk_bound_factor = 3.0;  // hard jerk bounds, multiples of the comfortable jerk [-] > 1
-  double lane_margin = 0.75;       // kept clear of each usable lane border [m] >= 0
-  double min_speed = 1.0;          // lowest speed a plan may reach [m/s] > 0
-  double max_speed = 80.0;         // highest speed a plan may reach [m/s]
-  double max_roll = 1.0;           // roll bound [rad]
-  double max_heading = 0.6;        // bound on the heading relative to the lane [rad]
+  // The same beyond the friction ellipse: far above excess_weight, so a plan leaves adherence
+  // only when nothing else is left [-] > excess_weight.
+  double adherence_weight = 1000.0;
+  // The measured roll and roll rate are soft at the plan's start: a deviation of one standard
+  // deviation costs this, as seconds of travel. The roll's deviation is the state's roll_std (at
+  // least min_roll_std); the roll rate's is roll_rate_std.
+  double initial_roll_weight = 0.05;  // [-] > 0
+  double min_roll_std = 0.03;         // [rad] > 0
+  double roll_rate_std = 0.1;         // [rad/s] > 0
+  double jerk_bound_factor = 3.0;     // hard jerk bounds, multiples of the comfortable jerk [-] > 1
+  double lane_margin = 0.75;          // kept clear of each usable lane border [m] >= 0
+  double min_speed = 1.0;             // lowest speed a plan may reach [m/s] > 0
+  double max_speed = 80.0;            // highest speed a plan may reach [m/s]
+  double max_roll = 1.0;              // roll bound [rad]
+  double max_heading = 0.6;           // bound on the heading relative to the lane [rad]
   // An initial offset outside the lane margin is brought back inside over the distance
   // travelled in this time instead of making the plan infeasible [s] > 0.
   double recovery_time = 1.0;
@@ -38,6 +52,9 @@ struct PlannerOptions {
   // Wall-time cap of a cold solve (the first plan, or after reset()): several times the warm
   // cap, as it starts from a guess instead of the previous plan [s] > 0.
   double max_cold_solve_time = 1.0;
+  // After this many solves in a row without convergence the next one starts cold: warm starts
+  // from a plan that has fallen behind the vehicle only fall further behind [-] >= 1.
+  int restart_after = 2;
   int max_iterations = 100;  // iteration cap of one solve [-]
   double tolerance = 1e-3;   // Ipopt convergence tolerance [-]
 };

@@ -15,6 +15,7 @@ struct VehicleState {
   double yaw_accel = 0.0;  // a_psi [rad/s^2]
   double roll = 0.0;       // phi, + leaning right [rad]
   double roll_rate = 0.0;  // omega_phi [rad/s]
+  double roll_std = 0.0;   // fusion's one-sigma roll uncertainty, 0 when it gives none [rad]
   double offset = 0.0;     // n, from the driven lane's centre, + left [m]
   double heading = 0.0;    // alpha, relative to the lane direction, + left [rad]
 };
@@ -67,6 +68,8 @@ struct PreviewManoeuvre {
   // Beyond the capability envelope, in envelope units: 0 while the rider can still be
   // comfortable, > 0 when the plan must be harsher than the rider's envelope [-].
   std::vector<double> envelope_excess;
+  // Beyond the friction ellipse (Eq. 9): its left side minus 1, 0 inside adherence [-].
+  std::vector<double> adherence_excess;
 
   std::size_t size() const { return s.size(); }
   void resize(std::size_t nodes);
