@@ -12,6 +12,7 @@
 #include "aras/msg/roadPubSubTypes.h"
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
+#include "aras/runtime/json.hpp"
 #include "aras/runtime/node.hpp"
 #include "aras/vehicle/vehicle_model.hpp"
 #include "synthetic_road.hpp"
@@ -46,11 +47,15 @@ int main(int argc, char** argv) {
     node.subscribe(
         aras::bus::kWarning,
         [&](const aras::msg::Warning& w) {
-          std::printf(
-              "{\"topic\":\"aras/warning\",\"t\":%.3f,\"level\":%d,\"function\":%d,"
-              "\"distance_to_event\":%.3f,\"time_to_event\":%.3f,\"recommended_accel\":%.3f}\n",
-              node.now(), static_cast<int>(w.level()), static_cast<int>(w.function()),
-              w.distance_to_event(), w.time_to_event(), w.recommended_accel());
+          const aras::runtime::Json line = {{"topic", "aras/warning"},
+                                            {"t", node.now()},
+                                            {"level", static_cast<int>(w.level())},
+                                            {"function", static_cast<int>(w.function())},
+                                            {"distance_to_event", w.distance_to_event()},
+                                            {"time_to_event", w.time_to_event()},
+                                            {"recommended_accel", w.recommended_accel()},
+                                            {"reason", w.reason()}};
+          std::printf("%s\n", aras::runtime::dump_json(line).c_str());
           std::fflush(stdout);
         },
         aras::runtime::Node::InputRole::kOptional);

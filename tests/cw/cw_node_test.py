@@ -1,15 +1,20 @@
 """The cw node on the bus. In lockstep time under aras-clock (so that the machine's load cannot
 change a decision), fed a rider at constant speed towards a curve too fast for it, it warns
 CAUTIONARY then IMMINENT before the curve and publishes its previews; the feeder records every
-sample. In wall time (a latency is judged there) it turns UNAVAILABLE within a second when its
-inputs die, and says so before they ever came.
+sample. In wall time, with a CPU hog on one core and then on both, the same rider is never told
+NONE in the last 1.5 s before the curve: the node may warn later or say UNAVAILABLE, but a solve
+that has no time is never silence. In wall time (a latency is judged there) it turns UNAVAILABLE
+within a second when its inputs die, and says so before they ever came.
 
 usage: cw_node_test.py ARAS_CW CW_FEEDER ARAS_TOPIC ARAS_CLOCK
 """
 
+import json
 import os
 import signal
+import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check, lockstep_run, monotonic_ns  # noqa: E402
@@ -40,6 +45,44 @@ def lockstep_approach(cw, feeder, clock):
     return first
 
 
+def wall_approach_under_load(cw, feeder, hogs):
+    """The lockstep approach on the wall clock beside `hogs` busy loops; returns the levels of the
+    last 1.5 s before the curve."""
+    hog_processes = [subprocess.Popen(["sh", "-c", "while :; do :; done"]) for _ in range(hogs)]
+    node = Process([cw], name="aras-cw")
+    rider = None
+    try:
+        time.sleep(1.0)  # the node is up before the ride starts, as on the vehicle
+        rider = Process([feeder] + FEEDER, name="feeder")
+        speed, distance = float(FEEDER[1]), float(FEEDER[3])
+        deadline = time.monotonic() + distance / speed + 5.0
+        warnings = []
+        while time.monotonic() < deadline:
+            line = rider.next_line(deadline - time.monotonic())
+            if line is None:
+                continue
+            sample = json.loads(line)
+            if sample["topic"] != "aras/warning":
+                continue
+            warnings.append(sample)
+            if sample["distance_to_event"] == 0.0:
+                break  # in the curve
+        last = [w for w in warnings if 0.0 < w["distance_to_event"] <= 1.5 * speed]
+        check(len(last) >= 5, "%d warnings in the last 1.5 s before the curve (%d hogs)"
+              % (len(last), hogs))
+        silent = [w for w in last if w["level"] == NONE]
+        check(not silent, "NONE %.0f m before the curve with %d hogs: %r"
+              % (silent[0]["distance_to_event"], hogs, silent[0]) if silent else "")
+        return [w["level"] for w in last]
+    finally:
+        for process in (rider, node):
+            if process is not None:
+                process.stop()
+        for hog in hog_processes:
+            hog.kill()
+            hog.wait()
+
+
 def wall_input_loss(cw, feeder, topic):
     node = Process([cw], name="aras-cw")
     warnings = Process([topic, "echo", "aras/warning", "--json"], name="warning echo")
@@ -67,6 +110,10 @@ def wall_input_loss(cw, feeder, topic):
 
 def main(cw, feeder, topic, clock):
     first = lockstep_approach(cw, feeder, clock)
+    for hogs in (1, 2):
+        levels = wall_approach_under_load(cw, feeder, hogs)
+        print("%d hogs: last 1.5 s before the curve: %s" % (hogs, " ".join(
+            ["none", "cautionary", "imminent", "unavailable"][level] for level in levels)))
     delay = wall_input_loss(cw, feeder, topic)
     print("first warning %.2f s (%.0f m) before the curve; UNAVAILABLE %.0f ms after input loss"
           % (first["time_to_event"], first["distance_to_event"], delay * 1e3))

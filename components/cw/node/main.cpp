@@ -142,13 +142,7 @@ int run(const ConfigNode& config) {
   aras::cw::RoadInput road_in;
   aras::msg::PreviewManoeuvre preview;
   aras::msg::Warning warning_sample;
-  node.every(period, [&] {
-    const double now = node.now();
-    state_in.freshness = freshness(have_state, state_input);
-    road_in.freshness = freshness(have_road, road_input);
-    to_core(state, road, state_in);
-    to_core(road, road_in);
-    const aras::cw::StepOutput out = function.step(now, state_in, road_in);
+  auto publish = [&](const aras::cw::StepOutput& out) {
     if (out.dropped) node.count_drop();
     if (out.plan != nullptr) {
       to_idl(*out.plan, preview);
@@ -158,6 +152,29 @@ int run(const ConfigNode& config) {
     to_idl(out.warning, warning_sample);
     warning_writer.publish(warning_sample);
     node.set_health(out.health.state, out.health.reason);
+  };
+  // The solve runs on the node's worker, so that inputs, health and the watchdog go on during a
+  // long one; a period that finds it still running is judged on the last plan (skip, never
+  // queue). In lockstep a step waits for its solve, so the decisions do not depend on the load.
+  node.every(period, [&] {
+    aras::cw::StateInput state_now;
+    aras::cw::RoadInput road_now;
+    state_now.freshness = freshness(have_state, state_input);
+    road_now.freshness = freshness(have_road, road_input);
+    to_core(state, road, state_now);
+    to_core(road, road_now);
+    if (node.job_running()) {
+      publish(function.overrun(node.now(), state_now, road_now));
+      return;
+    }
+    state_in = std::move(state_now);
+    road_in = std::move(road_now);
+    aras::cw::StepOutput out;
+    if (!function.prepare(state_in, road_in, out)) {
+      publish(out);
+      return;
+    }
+    node.start_job([&] { function.plan(); }, [&] { publish(function.finish(node.now())); });
   });
   return node.spin();
 }
