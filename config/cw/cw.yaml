@@ -16,6 +16,9 @@ planner:
   min_horizon: 250.0        # [m]
   horizon_time: 8.0         # [s]
   max_step_time: 0.1        # [s]
+  # The plan ends steady on the lane's mean curvature over this much travel before its end (a
+  # jump in curvature there must not ask for a jump in roll) [s].
+  terminal_curvature_time: 1.0
   # Envelope use at which, in a steady turn, comfort balances travel time: the apex of a curve
   # of radius R comes out near sqrt(envelope_use * ay_max * R).
   envelope_use: 0.95        # [-]

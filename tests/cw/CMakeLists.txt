@@ -32,5 +32,15 @@ target_link_libraries(cw_planner_benchmark PRIVATE aras_warnings)
 
 add_test(NAME cw.aras_plan_cli
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/aras_plan_test.py
-                 $<TARGET_FILE:aras-plan> ${ARAS_SOURCE_CONFIG_DIR}/maps/approach_curve.xodr)
+                 $<TARGET_FILE:aras-plan> ${ARAS_SOURCE_CONFIG_DIR}/maps/approach_curve.xodr
+                 ${CMAKE_SOURCE_DIR}/tests/data/roads/esmini_tunnels.xodr)
 set_tests_properties(cw.aras_plan_cli PROPERTIES TIMEOUT 120)
+
+# Convergence over the shared roads: its own binary, so that ctest runs it beside the others.
+add_executable(cw_road_sweep_tests road_sweep_test.cpp)
+target_link_libraries(cw_road_sweep_tests PRIVATE aras_cw_core aras_road_core GTest::gtest_main)
+target_compile_definitions(cw_road_sweep_tests PRIVATE
+  ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw"
+  ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
+target_link_libraries(cw_road_sweep_tests PRIVATE aras_warnings)
+gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

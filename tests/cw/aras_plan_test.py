@@ -1,7 +1,8 @@
 """aras-plan as users' scripts drive it: one plan with --json, an --approach with its summary,
 the human summary, and bad input.
 
-usage: aras_plan_test.py ARAS_PLAN ROAD.xodr
+usage: aras_plan_test.py ARAS_PLAN ROAD.xodr TUNNELS.xodr
+(TUNNELS: esmini's tunnels road, whose outermost right lane has no width before s = 150 m)
 """
 
 import json
@@ -23,7 +24,7 @@ def run(args):
                           stdin=subprocess.DEVNULL)
 
 
-def main(plan, road):
+def main(plan, road, tunnels):
     one = run([plan, "--road", road, "--s0", "300", "--speed", "25", "--json"])
     check(one.returncode == 0, "plan failed: " + one.stderr)
     lines = one.stdout.splitlines()
@@ -38,7 +39,7 @@ def main(plan, road):
                            "g": 9.81}, "vehicle: %r" % p["vehicle"])
     w = p["warning"]
     for key in ["level", "initial_jerk", "distance_to_curve", "time_to_curve",
-                "recommended_accel", "risk_index"]:
+                "recommended_accel", "risk_index", "reason"]:
         check(key in w, "warning." + key)
     check(w["level"] == "none", "100 m before the curve at 25 m/s: %r" % w)
     preview = p["preview"]
@@ -59,6 +60,27 @@ def main(plan, road):
     check(close["warning"]["level"] in ("cautionary", "imminent"),
           "54 m before the curve at 25 m/s: %r" % close["warning"])
     check(close["warning"]["recommended_accel"] < 0, "advice to slow down")
+    check(close["warning"]["reason"] != "", "every level carries its reason: %r" % close["warning"])
+
+    # At the road's end there is no plan: unavailable, with the reason, and no arrays of zeros.
+    end = run([plan, "--road", road, "--s0", "719", "--speed", "25", "--json"])
+    check(end.returncode == 0, "road end: " + end.stderr)
+    end = json.loads(end.stdout)
+    check(end["status"] == "failed" and end["warning"]["level"] == "unavailable"
+          and "road ahead" in end["warning"]["reason"], "road end: %r" % end["warning"])
+    check(all(end["preview"][name] == [] for name in ARRAYS), "road end: empty preview arrays")
+    table = run([plan, "--road", road, "--s0", "719", "--speed", "25"])
+    check("unavailable" in table.stdout and "road ahead" in table.stdout,
+          "road end, table: %r" % table.stdout)
+
+    # The default lane is one a motorcycle fits in: on the tunnels road the outermost right lane
+    # has no width before s = 150 m, so the next one is driven.
+    tunnel = json.loads(run([plan, "--road", tunnels, "--s0", "60", "--speed", "10",
+                             "--json"]).stdout)
+    check(tunnel["status"] == "ok", "tunnels at s = 60: %r" % tunnel["warning"])
+    lane = json.loads(run([plan, "--road", tunnels, "--s0", "200", "--speed", "10", "--lane",
+                           "-1", "--json"]).stdout)
+    check(lane["status"] == "ok", "--lane -1: %r" % lane["warning"])
     novice = json.loads(run([plan, "--road", road, "--s0", "250", "--speed", "25", "--json",
                              "--profile", "novice"]).stdout)
     check(novice["profile"]["ay_max"] == 3.0, "--profile novice")
@@ -112,6 +134,14 @@ def main(plan, road):
                        "--step", "1e-9"],
         "1e6 plans": ["--road", road, "--s0", "0", "--speed", "20", "--approach", "1e5",
                       "--step", "0.1"],
+        # An impossible initial state is refused, not a 1 s failing solve.
+        "offset 50 m": ["--road", road, "--s0", "100", "--speed", "20", "--n", "50"],
+        "heading 3 rad": ["--road", road, "--s0", "100", "--speed", "20", "--alpha", "3"],
+        "roll 2 rad": ["--road", road, "--s0", "100", "--speed", "20", "--roll", "2"],
+        "a_x 20 m/s^2": ["--road", road, "--s0", "100", "--speed", "20", "--ax", "20"],
+        "yaw rate 3 rad/s": ["--road", road, "--s0", "100", "--speed", "20", "--yaw-rate", "3"],
+        "no such lane": ["--road", road, "--s0", "100", "--speed", "20", "--lane", "7"],
+        "a lane of no width": ["--road", tunnels, "--s0", "60", "--speed", "10", "--lane", "-2"],
     }
     for what, args in bad.items():
         result = run([plan] + args)
@@ -123,5 +153,5 @@ def main(plan, road):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2], sys.argv[3])
     print("aras-plan: passed")

@@ -122,7 +122,9 @@ TEST(PlanningStep, RoadAheadMovesOnBySpeedTimesTheStampDifference) {
   // The road ahead was matched from the state 0.5 s before the one planned from: 10 m behind.
   const StepOutput out = function.step(2.0, state_at(2000 * kMs, 20.0), road_at(1500 * kMs));
   ASSERT_NE(out.plan, nullptr);
-  EXPECT_NEAR(out.plan->kappa.front(), kRamp * 10.0, 1e-12);
+  // The first node's curvature is the road's mean over its half step ahead.
+  const double ds = out.plan->s[1] - out.plan->s[0];
+  EXPECT_NEAR(out.plan->kappa.front(), kRamp * (10.0 + 0.25 * ds), 1e-12);
   EXPECT_NEAR(out.warning.distance_to_curve, 140.0, 1e-9);
   EXPECT_NEAR(out.warning.time_to_curve, 7.0, 1e-9);
 }
@@ -132,7 +134,8 @@ TEST(PlanningStep, RoadAheadMovesOnAtMostHalfItsLength) {
   // 10 s old at 20 m/s would be 200 m: the whole road ahead. Half of it, 100 m, is kept.
   const StepOutput out = function.step(11.0, state_at(11000 * kMs, 20.0), road_at(1000 * kMs, 200));
   ASSERT_NE(out.plan, nullptr);
-  EXPECT_NEAR(out.plan->kappa.front(), kRamp * 100.0, 1e-12);
+  const double ds = out.plan->s[1] - out.plan->s[0];
+  EXPECT_NEAR(out.plan->kappa.front(), kRamp * (100.0 + 0.25 * ds), 1e-12);
   EXPECT_NEAR(out.warning.distance_to_curve, 50.0, 1e-9);
 }
 

@@ -93,7 +93,8 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
   WarningDecision d;
   if (plan.status == PlanStatus::kFailed || plan.size() < 2) {
     d.level = WarningLevel::kUnavailable;
-    d.reason = "no valid preview manoeuvre";
+    d.reason = std::string("no valid preview manoeuvre") +
+               (*plan.failure != '\0' ? std::string(": ") + plan.failure : "");
     return d;
   }
   d.initial_jerk = initial_jerk(plan, options_.jerk_window);
@@ -120,9 +121,12 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     const double braking = braking_to_slowest(plan, speed) / comfortable_braking_;
     d.risk_index = 100.0 * std::clamp(braking, 0.0, 1.0);
     const char* what =
-        "preview degraded (solver overran or failed): reaching the last plan's "
-        "slowest point needs %.0f %% of comfortable braking";
-    d.reason = format(what, 100.0 * braking);
+        "preview degraded (%s): reaching the last plan's slowest point needs "
+        "%.0f %% of comfortable braking";
+    char text[256];
+    std::snprintf(text, sizeof text, what, *plan.failure != '\0' ? plan.failure : "no new plan",
+                  100.0 * braking);
+    d.reason = text;
     if (braking >= options_.stale_imminent_braking) {
       d.level = WarningLevel::kImminent;
     } else if (braking >= options_.stale_cautionary_braking) {

@@ -31,6 +31,7 @@ std::string unusable(const StateInput& state, const RoadInput& road, bool& dropp
 // `from` from arc length `s` on, as a degraded plan starting there (times from there).
 void move_plan(const PreviewManoeuvre& from, double s, PreviewManoeuvre& to) {
   to.status = PlanStatus::kDegraded;
+  to.failure = "the solve overran the planning period";
   std::size_t first = 0;
   while (first + 2 < from.size() && from.s[first + 1] <= s) ++first;
   const std::size_t count = from.size() - first;

@@ -40,6 +40,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.min_horizon = planner.number("min_horizon", 20.0, 2000.0);
   p.horizon_time = planner.number("horizon_time", 1.0, 60.0);
   p.max_step_time = planner.number("max_step_time", 0.01, 1.0);
+  p.terminal_curvature_time = planner.number("terminal_curvature_time", 0.01, 10.0);
   p.envelope_use = planner.number("envelope_use", 0.5, 0.995);
   p.jerk_weight = planner.number("jerk_weight", 0.0, 100.0);
   p.excess_weight = planner.number("excess_weight", 1.0, 1e6);

@@ -28,6 +28,21 @@ double sample_at(const std::vector<double>& samples, double spacing, double d) {
   return samples[index] + fraction * (samples[index + 1] - samples[index]);
 }
 
+// Mean of the same linear interpolation over [from, to] (from < to), exact for it.
+double mean_over(const std::vector<double>& samples, double spacing, double from, double to) {
+  double area = 0.0;
+  double a = from;
+  double value_a = sample_at(samples, spacing, a);
+  while (a < to) {
+    const double b = std::min(to, (std::floor(a / spacing + 1e-9) + 1.0) * spacing);
+    const double value_b = sample_at(samples, spacing, b);
+    area += 0.5 * (value_a + value_b) * (b - a);
+    a = b;
+    value_a = value_b;
+  }
+  return area / (to - from);
+}
+
 }  // namespace
 
 struct PreviewPlanner::Impl {
@@ -135,14 +150,18 @@ struct PreviewPlanner::Impl {
     for (int k = 0; k < nodes; ++k) {
       const double d = k * ds;
       const auto node = static_cast<std::size_t>(k);
-      data.kappa[node] = sample_at(road.kappa, road.spacing, road.offset + d);
+      // The road is sampled finer than the nodes: each node takes the mean over its own step, so
+      // that a short kink between nodes is neither missed nor magnified.
+      const double from = road.offset + std::max(0.0, d - 0.5 * ds);
+      const double to = road.offset + std::min((nodes - 1) * ds, d + 0.5 * ds);
+      data.kappa[node] = mean_over(road.kappa, road.spacing, from, to);
       double* lo = data.lower.data() + k * kNodeVariables;
       double* hi = data.upper.data() + k * kNodeVariables;
       const double blend = std::min(1.0, d / recovery);  // 0 at the start, 1 after recovery
 
       lo[kRollRate] = -3.0, hi[kRollRate] = 3.0;
       lo[kRoll] = -options.max_roll, hi[kRoll] = options.max_roll;
-      lo[kYawRate] = -1.5, hi[kYawRate] = 1.5;
+      lo[kYawRate] = -kMaxYawRate, hi[kYawRate] = kMaxYawRate;
       lo[kYawAccel] = -10.0, hi[kYawAccel] = 10.0;
       lo[kSpeed] = options.min_speed, hi[kSpeed] = options.max_speed;
       lo[kAccel] = -stage.friction.ax_max, hi[kAccel] = stage.friction.ax_max;
@@ -183,8 +202,15 @@ struct PreviewPlanner::Impl {
     double* loN = data.lower.data() + (nodes - 1) * kNodeVariables;
     double* hiN = data.upper.data() + (nodes - 1) * kNodeVariables;
     for (const int i : {kRollRate, kAccel, kOffset, kHeading}) loN[i] = hiN[i] = 0.0;
-    comfortable_profile(road);
     const double horizon = (nodes - 1) * ds;
+    // The steady turn at the end is on the road's mean curvature over the horizon's last
+    // terminal_curvature_time: where the road's curvature jumps (an arc straight into a line), the
+    // end condition then moves smoothly from plan to plan instead of asking for a jump in roll.
+    const double window =
+        std::clamp(options.terminal_curvature_time * state.speed, ds, 0.25 * horizon);
+    data.kappa[static_cast<std::size_t>(nodes - 1)] =
+        mean_over(road.kappa, road.spacing, road.offset + horizon - window, road.offset + horizon);
+    comfortable_profile(road);
     const double beyond = sample_at(comfortable, road.spacing, road.offset + horizon);
     const double reachable = std::sqrt(
         std::max(0.0, state.speed * state.speed - 2.0 * 0.9 * stage.friction.ax_max * horizon));
@@ -304,10 +330,12 @@ struct PreviewPlanner::Impl {
   const PreviewManoeuvre& plan(const VehicleState& state, const RoadAhead& road) {
     const auto started = std::chrono::steady_clock::now();
     result.iterations = 0;
+    result.failure = "";
     const double wanted = wanted_horizon(state.speed);
     const double horizon = std::min(wanted, road.length());
     if (road.kappa.size() < 2 || horizon < 0.5 * wanted ||
         road.b_left.size() != road.kappa.size() || road.b_right.size() != road.kappa.size()) {
+      result.failure = "the road ahead is shorter than half the horizon";
       return fail(started);
     }
     const double ds = horizon / (nlp->dims().nodes - 1);
@@ -345,6 +373,7 @@ struct PreviewPlanner::Impl {
     const bool converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
                                                      status == Ipopt::Solved_To_Acceptable_Level);
     unconverged_in_a_row = converged ? 0 : unconverged_in_a_row + 1;
+    if (!converged) result.failure = failure_text(status);
     if (converged || nlp->iterate_usable()) {
       warm = GridPoint{nlp->point(), road.s, ds, true};
     }
@@ -362,6 +391,23 @@ struct PreviewPlanner::Impl {
     }
     result.solve_time = seconds_since(started);
     return result;
+  }
+
+  static const char* failure_text(Ipopt::ApplicationReturnStatus status) {
+    switch (status) {
+      case Ipopt::Maximum_Iterations_Exceeded:
+        return "the solver reached its iteration cap";
+      case Ipopt::User_Requested_Stop:
+      case Ipopt::Maximum_CpuTime_Exceeded:
+        return "the solver ran out of time";
+      case Ipopt::Infeasible_Problem_Detected:
+        return "the solver found the problem locally infeasible";
+      case Ipopt::Restoration_Failed:
+      case Ipopt::Error_In_Step_Computation:
+        return "the solver could not make progress";
+      default:
+        return "the solver failed";
+    }
   }
 
   const PreviewManoeuvre& fail(std::chrono::steady_clock::time_point started) {

@@ -1,10 +1,10 @@
 // aras-plan: the offline preview-manoeuvre planner on an OpenDRIVE road.
-//   aras-plan --road FILE.xodr [--road-id ID] --s0 M --speed MPS [--ax MPS2] [--n M]
+//   aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2] [--n M]
 //             [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE] [--json]
 //             [--approach D --step M] [--config FILE]
-// Plans once (or every M metres over D metres, warm-started as the node does) driving in the
-// road's +s direction in its right-hand driving lane. Bad input: one line on stderr, exit 2
-// (runtime/cli.hpp).
+// Plans once (or every M metres over D metres, warm-started as the node does) in a driving lane:
+// by default the road's right-hand driving lane that is wide enough at s0. Bad input, an
+// impossible initial state included: one line on stderr, exit 2 (runtime/cli.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,13 +32,15 @@ using Json = nlohmann::ordered_json;
 using aras::runtime::percentile;
 
 constexpr const char* kUsage =
-    "usage: aras-plan --road FILE.xodr [--road-id ID] --s0 M --speed MPS [--ax MPS2] [--n M]\n"
+    "usage: aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2]\n"
+    "                 [--n M]"
     "                 [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE]\n"
     "                 [--json] [--approach D --step M] [--config FILE]";
 
 struct Arguments {
   std::string road_file;
   std::optional<std::string> road_id;
+  std::optional<int> lane;
   double s0 = 0.0;                       // [m]
   double speed = 0.0;                    // [m/s]
   double ax = 0.0;                       // [m/s^2]
@@ -62,6 +64,10 @@ std::unique_ptr<CLI::App> command_line(Arguments& a) {
   auto app = aras::runtime::make_cli("aras-plan", kUsage);
   app->add_option("--road", a.road_file, "OpenDRIVE file")->type_name("FILE.xodr")->required();
   app->add_option("--road-id", a.road_id, "road of the file (default: its first)")->type_name("ID");
+  app->add_option("--lane", a.lane,
+                  "OpenDRIVE id of the driven lane (default: the right-hand "
+                  "driving lane at least 2 m wide at s0)")
+      ->type_name("ID");
   app->add_option("--s0", a.s0, "start along the road [m]")
       ->type_name("M")
       ->check(any_number())
@@ -131,13 +137,23 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
   out["vehicle"] = {{"m", o.vehicle.m}, {"h", o.vehicle.h}, {"rho_x", o.vehicle.rho_x},
                     {"R", o.vehicle.R}, {"r", o.vehicle.r}, {"I_W", o.vehicle.I_W},
                     {"g", o.vehicle.g}};
-  // A failed plan cannot judge: "unavailable", never "none".
+  // A failed plan cannot judge: "unavailable", never "none", and it has no preview to print.
   out["warning"] = {{"level", to_string(w.level)},
                     {"initial_jerk", w.initial_jerk},
                     {"distance_to_curve", w.distance_to_curve},
                     {"time_to_curve", w.time_to_curve},
                     {"recommended_accel", w.recommended_accel},
-                    {"risk_index", w.risk_index}};
+                    {"risk_index", w.risk_index},
+                    {"reason", w.reason}};
+  if (p.status == aras::cw::PlanStatus::kFailed) {
+    const std::vector<double> none;
+    out["preview"] = Json::object();
+    for (const char* name : {"s", "t", "u", "ax", "jx", "omega_psi", "a_psi", "j_psi", "phi",
+                             "omega_phi", "n", "alpha", "kappa", "b_left", "b_right"}) {
+      out["preview"][name] = none;
+    }
+    return out;
+  }
   out["preview"] = {{"s", p.s},
                     {"t", p.t},
                     {"u", p.u},
@@ -154,6 +170,39 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
                     {"b_left", p.b_left},
                     {"b_right", p.b_right}};
   return out;
+}
+
+std::string text(double value) {
+  char out[32];
+  std::snprintf(out, sizeof out, "%g", value);
+  return out;
+}
+
+// An initial state the planner's bounds exclude would only run a failing solve: refused.
+void check_initial_state(const Arguments& a, const aras::cw::CwOptions& o, double lane_width) {
+  auto refuse = [](const std::string& option, double value, const std::string& range) {
+    throw aras::runtime::UserError(option + ": " + text(value) + " is outside " + range);
+  };
+  const aras::cw::PlannerOptions& p = o.planner;
+  if (std::abs(a.ax) > o.friction.ax_max) {
+    refuse("--ax", a.ax, "the friction limit +-" + text(o.friction.ax_max) + " m/s^2");
+  }
+  // From the lane's centre, up to one lane width past either of its borders.
+  if (std::abs(a.n) > 1.5 * lane_width) {
+    refuse("--n", a.n,
+           "+-" + text(1.5 * lane_width) +
+               " m (the lane and one lane "
+               "width beside it)");
+  }
+  if (std::abs(a.alpha) > p.max_heading) {
+    refuse("--alpha", a.alpha, "the planner's max_heading +-" + text(p.max_heading) + " rad");
+  }
+  if (a.roll && std::abs(*a.roll) > p.max_roll) {
+    refuse("--roll", *a.roll, "the planner's max_roll +-" + text(p.max_roll) + " rad");
+  }
+  if (a.yaw_rate && std::abs(*a.yaw_rate) > aras::cw::kMaxYawRate) {
+    refuse("--yaw-rate", *a.yaw_rate, "+-" + text(aras::cw::kMaxYawRate) + " rad/s");
+  }
 }
 
 Json stats(const std::vector<double>& values) {
@@ -208,7 +257,20 @@ int run(const Arguments& args) {
                                    options.friction);
   aras::cw::CurveWarning warning(options.warning, options.rider.ax_brake_max);
 
-  const aras::road::LanePosition start{&road, aras::road::default_lane(road, args.s0), args.s0};
+  const int lane = args.lane ? *args.lane : aras::road::default_lane(road, args.s0);
+  const aras::road::Lane* driven = road.section_at(args.s0).find(lane);
+  if (lane == 0 || driven == nullptr || driven->type != "driving") {
+    throw aras::runtime::UserError("--lane: road " + road.id + " has no driving lane " +
+                                   std::to_string(lane) + " at s = " + text(args.s0));
+  }
+  const double width = aras::road::lane_width(road, args.s0, lane);
+  if (width < 1.0) {
+    throw aras::runtime::UserError("--lane: lane " + std::to_string(lane) + " of road " + road.id +
+                                   " is " + text(width) + " m wide at s = " + text(args.s0) +
+                                   ": choose another with --lane");
+  }
+  check_initial_state(args, options, width);
+  const aras::road::LanePosition start{&road, lane, args.s0};
   const double approach = args.approach.value_or(0.0);
   const double step = args.step.value_or(1.0);
   // Plan starts along the driven lane, every `step` metres of its centre line.
@@ -227,10 +289,12 @@ int run(const Arguments& args) {
     const aras::road::LanePosition here =
         args.approach ? aras::road::LanePosition{path[k].road, path[k].lane, path[k].s} : start;
     const double travelled = args.approach ? path[k].distance : 0.0;
+    // As long as the road node publishes it (the planner's terminal speed looks beyond its
+    // horizon), and longer at speeds whose horizon needs more.
     const double horizon =
         std::max(options.planner.min_horizon, options.planner.horizon_time * args.speed) + 50.0;
     aras::road::RoadAheadOptions ahead_options = road_options;
-    ahead_options.length = horizon;
+    ahead_options.length = std::max(road_options.length, horizon);
     const aras::road::RoadAhead ahead = aras::road::road_ahead(map, here, ahead_options);
     const aras::cw::RoadAhead planner_road =
         to_planner(ahead, args.s0 + travelled, ahead_options.step);
@@ -267,13 +331,16 @@ int run(const Arguments& args) {
       if (decision.distance_to_curve >= 0.0) {
         std::snprintf(to_curve, sizeof to_curve, "%7.1fm", decision.distance_to_curve);
       }
-      std::printf("%8.1f %8.2f %s %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)\n",
+      std::printf("%8.1f %8.2f %s %10.2f %10.1f %12.2f  %s (%s, %d it, %.0f ms)%s%s\n",
                   args.s0 + travelled, state.speed, to_curve,
                   plan.size() ? plan.u[static_cast<std::size_t>(lowest)] : 0.0,
                   plan.size() ? plan.s[static_cast<std::size_t>(lowest)] : 0.0,
                   decision.initial_jerk, to_string(decision.level),
-                  plan.status == aras::cw::PlanStatus::kOk ? "ok" : "degraded/failed",
-                  plan.iterations, plan.solve_time * 1e3);
+                  plan.status == aras::cw::PlanStatus::kOk         ? "ok"
+                  : plan.status == aras::cw::PlanStatus::kDegraded ? "degraded"
+                                                                   : "failed",
+                  plan.iterations, plan.solve_time * 1e3, decision.reason.empty() ? "" : ": ",
+                  decision.reason.c_str());
     }
   }
   if (args.approach) {

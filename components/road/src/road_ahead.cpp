@@ -118,9 +118,15 @@ int driving_direction(const Road& road, int lane) {
 int default_lane(const Road& road, double s) {
   const LaneSection& section = road.section_at(s);
   const std::vector<Lane>& side = road.left_hand_traffic ? section.left : section.right;
+  // The outermost driving lane a vehicle fits in here: lanes that open or close (a zero width
+  // before a junction, a lane drop) are driving lanes too.
+  int fallback = 0;
   for (auto lane = side.rbegin(); lane != side.rend(); ++lane) {
-    if (lane->type == "driving") return lane->id;
+    if (lane->type != "driving") continue;
+    if (lane_width(road, s, lane->id) >= kMinDrivenLaneWidth) return lane->id;
+    if (fallback == 0) fallback = lane->id;
   }
+  if (fallback != 0) return fallback;
   throw MapError("road " + road.id +
                  ": no driving lane in the +s direction at s = " + std::to_string(s));
 }

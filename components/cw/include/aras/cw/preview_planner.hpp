@@ -13,6 +13,9 @@
 
 namespace aras::cw {
 
+// The yaw rate bound of every node [rad/s].
+inline constexpr double kMaxYawRate = 1.5;
+
 struct PlannerOptions {
   int nodes = 101;  // collocation nodes, N + 1, >= 101 [-]
   // The horizon: max(min_horizon, horizon_time of travel), long enough that a comfortable stop
@@ -22,6 +25,10 @@ struct PlannerOptions {
   double min_horizon = 250.0;  // [m] > 0
   double horizon_time = 8.0;   // [s] > 0
   double max_step_time = 0.1;  // travel time per collocation step at the current speed [s] > 0
+  // The plan ends in a steady turn on the lane's mean curvature over this much travel before the
+  // horizon's end, so that a jump in the road's curvature there does not ask for a jump in roll
+  // [s] > 0.
+  double terminal_curvature_time = 1.0;
   // Envelope use (0..1, 1 = on the border) at which, in a steady turn, the comfort penalty's
   // growth balances the gain in travel time: sets the weight of W_a (see stage.hpp). The hard
   // envelope constraint stays at 1.

@@ -47,6 +47,8 @@ enum class PlanStatus {
 // The safe-optimal preview manoeuvre on its nodes (all vectors of the same length).
 struct PreviewManoeuvre {
   PlanStatus status = PlanStatus::kFailed;
+  // Why the solve did not converge (a degraded or failed plan), empty when it did [-].
+  const char* failure = "";
   double solve_time = 0.0;        // wall time of the solve [s]
   int iterations = 0;             // solver iterations [-]
   double cost = 0.0;              // objective [s]-equivalent [-]

@@ -20,8 +20,12 @@ struct LanePosition {
 // +1 when lane `lane` is driven along its road's s, -1 against it (by the road's rule).
 int driving_direction(const Road& road, int lane);
 
+// The narrowest lane a motorcycle is taken to ride in by default [m].
+inline constexpr double kMinDrivenLaneWidth = 2.0;
+
 // The driving lane a vehicle in the road's +s direction keeps to at s: the outermost driving lane
-// of the +s side (right under RHT, left under LHT). Throws MapError if there is none.
+// of the +s side (right under RHT, left under LHT) at least kMinDrivenLaneWidth wide there, or the
+// outermost driving lane if none is. Throws MapError if there is no driving lane.
 int default_lane(const Road& road, double s);
 
 struct RoadAheadOptions {
