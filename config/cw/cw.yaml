@@ -29,7 +29,7 @@ planner:
   # fusion bias them): one standard deviation off costs initial_roll_weight seconds. The roll's
   # is the state's roll_std, at least min_roll_std.
   initial_roll_weight: 0.05 # [-]
-  min_roll_std: 0.03        # [rad]
+  min_roll_std: 0.05        # [rad]
   roll_rate_std: 0.1        # [rad/s]
   jerk_bound_factor: 3.0    # hard jerk bounds, multiples of the rider's comfortable jerk [-]
   lane_margin: 0.75         # kept clear of each usable lane border: rider, lean, margin [m]

@@ -6,6 +6,7 @@
 
 #include "aras/cw/curve_warning_function.hpp"
 #include "shipped_options.hpp"
+#include "synthetic_road.hpp"
 
 namespace aras::cw {
 namespace {
@@ -148,7 +149,9 @@ TEST(PlanningStep, HealthIsOkOnAPlanAndDegradedOnAFailedOne) {
   EXPECT_EQ(out.plan->status, PlanStatus::kFailed);
   EXPECT_EQ(out.health.state, HealthState::kDegraded);
   EXPECT_EQ(out.health.reason, "no valid preview manoeuvre");
-  EXPECT_EQ(out.warning.level, WarningLevel::kNone) << "one failure holds the level";
+  // Nothing was held: no plan is UNAVAILABLE at once, never a NONE that means "no time".
+  EXPECT_EQ(out.warning.level, WarningLevel::kUnavailable);
+  EXPECT_EQ(out.warning.reason, "no valid preview manoeuvre: the solver ran out of time");
 }
 
 TEST(PlanningStep, HealthIsDegradedOnADegradedPlan) {
@@ -165,6 +168,43 @@ TEST(PlanningStep, HealthIsDegradedOnADegradedPlan) {
   EXPECT_EQ(out.plan->status, PlanStatus::kDegraded);
   EXPECT_EQ(out.health.state, HealthState::kDegraded);
   EXPECT_EQ(out.health.reason, "solver overran or failed: last plan shifted");
+}
+
+// The solve is still running when the next period comes (the node's worker): the rider is judged
+// on the last plan moved to where the vehicle is, so that a too-fast rider is warned whatever the
+// solver's delay, and a second after the last plan the function says it cannot judge.
+TEST(PlanningStep, OverrunJudgesTheRiderOnTheLastPlanUntilItAgesOut) {
+  CurveWarningFunction function(step_options());
+  testing::SyntheticRoad road;
+  road.curves.push_back(testing::Curve{60.0, 50.0, 60.0, 20.0});
+  auto road_input = [&](std::uint64_t stamp_ns, double s) {
+    RoadInput in;
+    in.freshness.fresh = true;
+    in.valid = true;
+    in.stamp_ns = stamp_ns;
+    in.ahead = road.ahead(s);
+    return in;
+  };
+  // 25 m/s, 60 m before a 50 m radius curve (comfortable apex ~14 m/s): the plan brakes.
+  StepOutput out = function.step(1.0, state_at(1000 * kMs, 25.0), road_input(1000 * kMs, 0.0));
+  ASSERT_EQ(out.plan->status, PlanStatus::kOk);
+  // The rider keeps 25 m/s while the next solve runs; the road ahead was last matched at 1.0 s.
+  bool warned = false;
+  for (int step = 1; step <= 12; ++step) {
+    const std::uint64_t stamp = (1000 + 100 * step) * kMs;
+    out = function.overrun(1.0 + 0.1 * step, state_at(stamp, 25.0), road_input(1000 * kMs, 0.0));
+    EXPECT_EQ(out.plan, nullptr);
+    EXPECT_EQ(out.health.state, HealthState::kDegraded);
+    if (step < 10) {
+      EXPECT_NE(out.warning.level, WarningLevel::kUnavailable) << "step " << step;
+      EXPECT_NE(out.warning.reason.find("preview degraded"), std::string::npos)
+          << out.warning.reason;
+      warned = warned || out.warning.level != WarningLevel::kNone;
+    } else {
+      EXPECT_EQ(out.warning.level, WarningLevel::kUnavailable) << "step " << step;
+    }
+  }
+  EXPECT_TRUE(warned) << "the too-fast rider was never warned during the overrun";
 }
 
 }  // namespace

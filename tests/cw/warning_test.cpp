@@ -65,8 +65,15 @@ TEST_F(WarningBehaviour, ConstantSpeedTooFastIsWarnedTwoToThreeSecondsBeforeTheC
   EXPECT_EQ(warned->warning.level, WarningLevel::kCautionary) << "CAUTIONARY comes first";
   bool imminent = false;
   for (const auto& step : steps) {
-    if (kCurveStart - step.s >= 180.0) {
-      EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << kCurveStart - step.s;
+    const double to_curve = kCurveStart - step.s;
+    if (to_curve >= 180.0) {
+      EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << to_curve;
+    }
+    // 150 to 90 m before, the curve is already inside the horizon (so "no warning" means
+    // something) and the plan still sees time to slow comfortably.
+    if (to_curve <= 150.0 && to_curve >= 90.0) {
+      EXPECT_GE(step.plan.s.back() - step.plan.s.front(), to_curve + 20.0) << "at " << to_curve;
+      EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << to_curve;
     }
     if (step.warning.level == WarningLevel::kImminent) {
       imminent = true;
@@ -154,6 +161,86 @@ TEST(CurveWarningLogic, FailedPlansHoldTheLevelThenBecomeUnavailable) {
       << warning.decision().reason;
   plan.j_x = {0.0, 0.0, 0.0};
   EXPECT_EQ(warning.update(1.4, plan, 20.0, road).level, WarningLevel::kNone);
+}
+
+// IMMINENT, then the solver keeps overrunning: the shifted plan may hold the level for a while,
+// never for ever. One second after the last converged plan the warning is UNAVAILABLE, naming why,
+// and stays so through 5 s of degraded plans until a plan converges again.
+TEST(CurveWarningLogic, DegradedPlansAgeOutToUnavailable) {
+  WarningOptions options;
+  CurveWarning warning(options, 4.0);
+  PreviewManoeuvre plan;
+  plan.resize(3);
+  plan.status = PlanStatus::kOk;
+  plan.t = {0.0, 2.0, 4.0};
+  plan.s = {0.0, 50.0, 100.0};
+  plan.u = {25.0, 20.0, 15.0};
+  plan.j_x = {-6.0, -6.0, -6.0};
+  RoadAhead road;
+  road.distance_to_next_curve = 60.0;
+  warning.update(0.0, plan, 25.0, road);
+  ASSERT_EQ(warning.update(0.1, plan, 25.0, road).level, WarningLevel::kImminent);
+  plan.status = PlanStatus::kDegraded;
+  plan.failure = "the solver ran out of time";
+  for (int step = 2; step <= 50; ++step) {
+    const double now = 0.1 * step;
+    plan.s = {2.0 * now, 50.0, 100.0};  // the vehicle moves on, less than half the plan
+    const WarningDecision& d = warning.update(now, plan, 25.0, road);
+    if (step < 11) {
+      EXPECT_EQ(d.level, WarningLevel::kImminent) << "at " << now << " s: " << d.reason;
+      EXPECT_NE(d.reason.find("degraded"), std::string::npos) << d.reason;
+    } else {
+      EXPECT_EQ(d.level, WarningLevel::kUnavailable) << "at " << now << " s";
+      EXPECT_NE(d.reason.find("no converged preview manoeuvre for"), std::string::npos) << d.reason;
+    }
+  }
+  plan.status = PlanStatus::kOk;
+  plan.j_x = {0.0, 0.0, 0.0};
+  EXPECT_EQ(warning.update(5.2, plan, 25.0, road).level, WarningLevel::kNone);
+}
+
+// A shifted plan the vehicle has ridden more than half of is no plan, however recent.
+TEST(CurveWarningLogic, ShiftedPlanRiddenPastHalfIsUnavailable) {
+  CurveWarning warning(WarningOptions{}, 4.0);
+  PreviewManoeuvre plan;
+  plan.resize(3);
+  plan.status = PlanStatus::kOk;
+  plan.t = {0.0, 2.0, 4.0};
+  plan.s = {0.0, 50.0, 100.0};
+  plan.u = {25.0, 25.0, 25.0};
+  RoadAhead road;
+  road.distance_to_next_curve = 60.0;
+  EXPECT_EQ(warning.update(0.0, plan, 25.0, road).level, WarningLevel::kNone);
+  plan.status = PlanStatus::kDegraded;
+  plan.s = {40.0, 50.0, 100.0};
+  EXPECT_EQ(warning.update(0.3, plan, 25.0, road).level, WarningLevel::kNone);
+  plan.s = {51.0, 60.0, 100.0};
+  const WarningDecision& d = warning.update(0.4, plan, 25.0, road);
+  EXPECT_EQ(d.level, WarningLevel::kUnavailable);
+  EXPECT_NE(d.reason.find("ridden past 50 %"), std::string::npos) << d.reason;
+}
+
+// A degraded plan is judged by the braking from the rider's current speed to the plan's slowest
+// point, as a share of comfortable braking (0.6 CAUTIONARY, 0.75 IMMINENT), not by its stale jerk.
+TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSlowestPoint) {
+  auto level_for = [](double speed) {
+    CurveWarning warning(WarningOptions{}, 4.0);
+    PreviewManoeuvre plan;
+    plan.resize(3);
+    plan.status = PlanStatus::kOk;
+    plan.t = {0.0, 2.0, 4.0};
+    plan.s = {0.0, 50.0, 100.0};
+    plan.u = {20.0, 15.0, 15.0};
+    RoadAhead road;
+    road.distance_to_next_curve = 60.0;
+    warning.update(0.0, plan, 20.0, road);
+    plan.status = PlanStatus::kDegraded;
+    return warning.update(0.1, plan, speed, road).level;
+  };
+  // (u^2 - 15^2) / (2 * 50 m) = 0.6 * 4 m/s^2 at u = 21.56 m/s, 0.75 * 4 at u = 22.91 m/s.
+  EXPECT_EQ(level_for(21.4), WarningLevel::kNone);
+  EXPECT_EQ(level_for(21.7), WarningLevel::kCautionary);
+  EXPECT_EQ(level_for(23.5), WarningLevel::kCautionary) << "one level per step";
 }
 
 TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {

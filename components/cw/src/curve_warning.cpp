@@ -169,11 +169,17 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
   const bool failed = plan.status == PlanStatus::kFailed || plan.size() < 2;
   const double since_good = last_good_at_ < 0.0 ? 0.0 : now - last_good_at_;
   if (failed) {
-    if (filter_.fail(now) || since_good >= options_.unavailable_after) {
-      return unavailable(format("no valid preview manoeuvre for %.1f s",
-                                std::max(filter_.failing_for(now), since_good)));
+    const bool warning_held =
+        filter_.level() == WarningLevel::kCautionary || filter_.level() == WarningLevel::kImminent;
+    if (filter_.fail(now) || since_good >= options_.unavailable_after || !warning_held) {
+      // Nothing to hold: a NONE that means "no plan" would be silently wrong.
+      const WarningDecision judged = judge(plan, speed, road, WarningLevel::kNone);
+      return unavailable(warning_held ? format("no valid preview manoeuvre for %.1f s",
+                                               std::max(filter_.failing_for(now), since_good))
+                                      : judged.reason);
     }
-    decision_.reason = "preview failed: level held";
+    decision_.reason = std::string(to_string(decision_.level)) + " held: the preview failed (" +
+                       plan.failure + ")";
     return decision_;  // hold: a solver failure must not clear a warning at once
   }
   const bool degraded = plan.status == PlanStatus::kDegraded;

@@ -44,7 +44,7 @@ struct PlannerOptions {
   // deviation costs this, as seconds of travel. The roll's deviation is the state's roll_std (at
   // least min_roll_std); the roll rate's is roll_rate_std.
   double initial_roll_weight = 0.05;  // [-] > 0
-  double min_roll_std = 0.03;         // [rad] > 0
+  double min_roll_std = 0.05;         // [rad] > 0
   double roll_rate_std = 0.1;         // [rad/s] > 0
   double jerk_bound_factor = 3.0;     // hard jerk bounds, multiples of the comfortable jerk [-] > 1
   double lane_margin = 0.75;          // kept clear of each usable lane border [m] >= 0
