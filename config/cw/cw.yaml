@@ -25,6 +25,8 @@ planner:
   jerk_weight: 0.05         # one second at the comfortable jerk costs this many seconds [-]
   excess_weight: 100.0      # one second one envelope unit outside the envelope costs this [-]
   adherence_weight: 1000.0  # the same outside the friction ellipse, its own slack [-]
+  lane_weight: 1000.0       # the same per metre past the lane limits (margin included) [1/m]
+  max_lane_excess: 2.0      # a plan may go this far past them rather than fail [m]
   # The measured roll and roll rate are soft at the plan's start (hang-off, IMU mounting and
   # fusion bias them): one standard deviation off costs initial_roll_weight seconds. The roll's
   # is the state's roll_std, at least min_roll_std.
@@ -75,6 +77,7 @@ warning:
   excess_recovery_time: 0.5 # [s]
   excess_horizon: 3.0       # [s]
   imminent_adherence: 0.02  # the same for the friction ellipse, anywhere in the plan [-]
+  imminent_lane_excess: 0.1 # and for the lane limits, anywhere in the plan [m]
   recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
   unavailable_after: 1.0    # no converged plan for this long: UNAVAILABLE [s]

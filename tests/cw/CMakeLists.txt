@@ -44,3 +44,11 @@ target_compile_definitions(cw_road_sweep_tests PRIVATE
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
 target_link_libraries(cw_road_sweep_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+
+# The calibration across speeds, radii and entry clothoids: long, so its own binary.
+add_executable(cw_calibration_tests calibration_test.cpp)
+target_link_libraries(cw_calibration_tests PRIVATE aras_cw_core GTest::gtest_main)
+target_compile_definitions(cw_calibration_tests PRIVATE
+  ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
+target_link_libraries(cw_calibration_tests PRIVATE aras_warnings)
+gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

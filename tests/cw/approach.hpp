@@ -22,7 +22,7 @@ struct ApproachStep {
 
 enum class Rider {
   kHoldsAcceleration,  // keeps the initial acceleration (0: constant speed)
-  kFollowsPreview,     // moves along the current plan
+  kFollowsPreview,     // moves along the current plan, across the lane as it does
 };
 
 // Plans every `period` from s_start until s_end; `switch_to_preview` (if set) decides, from the
@@ -38,10 +38,15 @@ inline std::vector<ApproachStep> ride(
   VehicleState state;
   state.speed = speed;
   state.accel_x = accel;
+  bool on_plan = false;  // the state came from the last plan, lateral motion included
   while (s < s_end) {
-    const double kappa = road.curvature(s);
-    state.yaw_rate = state.speed * kappa;
-    state.roll = steady_turn_roll(vehicle, state.speed, state.yaw_rate);
+    if (!on_plan) {
+      // Holding the lane centre: yaw and roll of a steady turn on the lane's curvature.
+      const double kappa = road.followed_curvature(s, state.speed);
+      state.yaw_rate = state.speed * kappa;
+      state.yaw_accel = state.roll_rate = state.offset = state.heading = 0.0;
+      state.roll = steady_turn_roll(vehicle, state.speed, state.yaw_rate);
+    }
     const RoadAhead ahead = road.ahead(s);
     ApproachStep step;
     step.time = time;
@@ -54,8 +59,9 @@ inline std::vector<ApproachStep> ride(
       rider = Rider::kFollowsPreview;
     }
 
-    if (rider == Rider::kFollowsPreview && step.plan.status != PlanStatus::kFailed) {
-      // Where the plan is `period` from now.
+    on_plan = rider == Rider::kFollowsPreview && step.plan.status != PlanStatus::kFailed;
+    if (on_plan) {
+      // Where the plan is `period` from now: its whole state, the path across the lane too.
       const auto& p = step.plan;
       std::size_t i = 1;
       while (i + 1 < p.size() && p.t[i] < period) ++i;
@@ -64,6 +70,12 @@ inline std::vector<ApproachStep> ride(
       s = at(p.s);
       state.speed = at(p.u);
       state.accel_x = at(p.a_x);
+      state.yaw_rate = at(p.omega_psi);
+      state.yaw_accel = at(p.a_psi);
+      state.roll = at(p.phi);
+      state.roll_rate = at(p.omega_phi);
+      state.offset = at(p.n);
+      state.heading = at(p.alpha);
     } else {
       s += state.speed * period + 0.5 * state.accel_x * period * period;
       state.speed = std::max(0.5, state.speed + state.accel_x * period);

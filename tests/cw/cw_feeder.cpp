@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     node.every(0.01, [&] {
       const double s = position();
       state.speed(speed);
-      state.yaw_rate(speed * road.curvature(s));
+      state.yaw_rate(speed * road.followed_curvature(s, speed));
       state.roll(aras::vehicle::steady_turn_roll(vehicle, speed, state.yaw_rate()));
       state_writer.publish(state);
     });

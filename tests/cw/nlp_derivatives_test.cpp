@@ -20,6 +20,7 @@ StageParameters stage_parameters() {
   p.weights.jerk = 0.05;
   p.weights.excess = 100.0;
   p.weights.adherence = 1000.0;
+  p.weights.lane = 1000.0;
   return p;
 }
 
@@ -41,6 +42,7 @@ std::vector<double> random_point(std::mt19937& rng, int nodes) {
     z[kYawJerk] = 0.5 * unit(rng);
     z[kEnvelopeExcess] = 0.5 + 0.4 * unit(rng);
     z[kAdherenceExcess] = 0.5 + 0.4 * unit(rng);
+    z[kLaneExcess] = 0.5 + 0.4 * unit(rng);
   }
   return x;
 }

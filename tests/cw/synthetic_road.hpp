@@ -40,6 +40,18 @@ struct SyntheticRoad {
     return k;
   }
 
+  // The curvature a rider at `speed` follows at `s`: the lane's, averaged over a quarter second
+  // either side, since no motorcycle can follow a step in curvature (an arc straight off a line)
+  // the instant it comes [1/m].
+  double followed_curvature(double s, double speed) const {
+    const double half = 0.25 * speed;
+    if (half <= 0.0) return curvature(s);
+    constexpr int kPoints = 21;
+    double sum = 0.0;
+    for (int i = 0; i < kPoints; ++i) sum += curvature(s - half + 2.0 * half * i / (kPoints - 1));
+    return sum / kPoints;
+  }
+
   // The road ahead of `s` over `length` metres every `spacing` metres.
   RoadAhead ahead(double s, double length = 400.0, double spacing = 1.0) const {
     RoadAhead road;

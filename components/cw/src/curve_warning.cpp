@@ -140,11 +140,17 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
       growth(plan, plan.adherence_excess, options_.excess_recovery_time, plan.t.back());
   const double excess =
       growth(plan, plan.envelope_excess, options_.excess_recovery_time, options_.excess_horizon);
+  const double lane = growth(plan, plan.lane_excess, options_.excess_recovery_time, plan.t.back());
   if (adherence > options_.imminent_adherence) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
     d.reason = format("the preview cannot stay inside tyre adherence (%.0f %% of it)",
                       100.0 * (1.0 + adherence + plan.adherence_excess[0]));
+  } else if (lane > options_.imminent_lane_excess) {
+    d.level = WarningLevel::kImminent;
+    d.risk_index = 100.0;
+    d.reason = format("the preview cannot stay in the lane (%.2f m past its limit)",
+                      lane + plan.lane_excess[0]);
   } else if (excess > options_.imminent_excess) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;

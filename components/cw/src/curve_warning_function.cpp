@@ -55,7 +55,8 @@ void move_plan(const PreviewManoeuvre& from, double s, PreviewManoeuvre& to) {
                       {&from.b_left, &to.b_left},
                       {&from.b_right, &to.b_right},
                       {&from.envelope_excess, &to.envelope_excess},
-                      {&from.adherence_excess, &to.adherence_excess}}) {
+                      {&from.adherence_excess, &to.adherence_excess},
+                      {&from.lane_excess, &to.lane_excess}}) {
     copy(*a, *b);
   }
   const double t0 = to.t[0];

@@ -45,6 +45,8 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.jerk_weight = planner.number("jerk_weight", 0.0, 100.0);
   p.excess_weight = planner.number("excess_weight", 1.0, 1e6);
   p.adherence_weight = planner.number("adherence_weight", 1.0, 1e7);
+  p.lane_weight = planner.number("lane_weight", 1.0, 1e7);
+  p.max_lane_excess = planner.number("max_lane_excess", 0.1, 10.0);
   p.initial_roll_weight = planner.number("initial_roll_weight", 1e-4, 100.0);
   p.min_roll_std = planner.number("min_roll_std", 1e-3, 0.5);
   p.roll_rate_std = planner.number("roll_rate_std", 1e-3, 2.0);
@@ -82,6 +84,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.excess_recovery_time = warning.number("excess_recovery_time", 0.0, 5.0);
   w.excess_horizon = warning.number("excess_horizon", 0.1, 30.0);
   w.imminent_adherence = warning.number("imminent_adherence", 1e-3, 10.0);
+  w.imminent_lane_excess = warning.number("imminent_lane_excess", 1e-3, 10.0);
   w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
   w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
   w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);

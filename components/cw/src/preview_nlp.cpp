@@ -91,6 +91,8 @@ PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
       stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)),
       second_order_(std::make_unique<SecondOrderNode>()) {
   data_.kappa.resize(static_cast<std::size_t>(dims_.nodes));
+  data_.lane_left.resize(static_cast<std::size_t>(dims_.nodes));
+  data_.lane_right.resize(static_cast<std::size_t>(dims_.nodes));
   data_.lower.resize(static_cast<std::size_t>(dims_.variables));
   data_.upper.resize(static_cast<std::size_t>(dims_.variables));
   point_.x.resize(static_cast<std::size_t>(dims_.variables));
@@ -125,6 +127,11 @@ bool PreviewNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numb
   std::fill_n(g_u, defects, 0.0);
   std::fill_n(g_l + defects, path, -kInfinity);
   std::fill_n(g_u + defects, path, 1.0);
+  for (int k = 0; k < dims_.nodes; ++k) {
+    double* upper = g_u + defects + k * kPathConstraints + (kOutLane - kOutEnvelope);
+    upper[0] = data_.lane_left[static_cast<std::size_t>(k)];
+    upper[1] = -data_.lane_right[static_cast<std::size_t>(k)];
+  }
   std::fill_n(g_l + terminal_offset(), m - terminal_offset(), 0.0);
   std::fill_n(g_u + terminal_offset(), m - terminal_offset(), 0.0);
   return true;

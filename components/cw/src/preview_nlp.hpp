@@ -2,12 +2,12 @@
 // Ipopt TNLP. Sized once for a node count; every solve only rewrites the problem data and the
 // starting point held in its workspace, so a solve allocates nothing of its own.
 //
-// Variables: z_k (12 values, see kNodeVariables) for nodes k = 0..N, stacked node after node.
-// Constraints: the 8 trapezoidal defects of each interval k = 0..N-1, then the 5 path
+// Variables: z_k (13 values, see kNodeVariables) for nodes k = 0..N, stacked node after node.
+// Constraints: the 8 trapezoidal defects of each interval k = 0..N-1, then the 7 path
 // constraints (4 envelope sides <= 1 + envelope excess, friction ellipse <= 1 + adherence
-// excess) of each node, then the terminal rows: at node N the roll acceleration and the heading's
-// change along the lane are 0, so the plan ends in a steady turn on the road's own curvature
-// (Eq. 11), not merely with zero rates.
+// excess, the lane's two limits + lane excess) of each node, then the terminal rows: at node N the
+// roll acceleration and the heading's change along the lane are 0, so the plan ends in a steady
+// turn on the road's own curvature (Eq. 11), not merely with zero rates.
 #pragma once
 
 #include <IpTNLP.hpp>
@@ -40,7 +40,7 @@ inline constexpr int kTerminalConstraints = 2;
 struct NlpDimensions {
   int nodes = 0;        // N + 1
   int variables = 0;    // 12 (N + 1)
-  int constraints = 0;  // 8 N + 5 (N + 1) + 2
+  int constraints = 0;  // 8 N + 7 (N + 1) + 2
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;
 
@@ -53,6 +53,8 @@ struct NlpData {
   double ds = 1.0;                   // node spacing [m]
   std::vector<double> kappa;         // per node [1/m]
   std::vector<double> lower, upper;  // variable bounds, per variable
+  // Lane limits of the offset n, per node, before the lane excess [m].
+  std::vector<double> lane_left, lane_right;
   // The measured roll and roll rate are soft at node 0 (noisy and biased: hang-off, IMU
   // mounting, fusion): cost = roll_weight (phi_0 - roll)^2 + roll_rate_weight (omega_0 - ...)^2.
   double roll = 0.0;              // measured [rad]

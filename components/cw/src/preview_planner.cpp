@@ -81,6 +81,7 @@ struct PreviewPlanner::Impl {
     stage.weights.jerk = options.jerk_weight;
     stage.weights.excess = options.excess_weight;
     stage.weights.adherence = options.adherence_weight;
+    stage.weights.lane = options.lane_weight;
 
     nlp = new detail::PreviewNlp(options.nodes, stage);
     nlp->data().stage = &stage;
@@ -170,13 +171,16 @@ struct PreviewPlanner::Impl {
       lo[kYawJerk] = -jpsi, hi[kYawJerk] = jpsi;
       lo[kEnvelopeExcess] = 0.0, hi[kEnvelopeExcess] = 10.0;
       lo[kAdherenceExcess] = 0.0, hi[kAdherenceExcess] = 10.0;
+      lo[kLaneExcess] = 0.0, hi[kLaneExcess] = options.max_lane_excess;
 
       double left = sample_at(road.b_left, road.spacing, road.offset + d) - options.lane_margin;
       double right = sample_at(road.b_right, road.spacing, road.offset + d) + options.lane_margin;
       if (right > left) left = right = 0.5 * (left + right);
       // A rider outside the lane margin is led back in over the recovery distance.
-      lo[kOffset] = std::min(right, state.offset + blend * (right - state.offset));
-      hi[kOffset] = std::max(left, state.offset + blend * (left - state.offset));
+      data.lane_right[node] = std::min(right, state.offset + blend * (right - state.offset));
+      data.lane_left[node] = std::max(left, state.offset + blend * (left - state.offset));
+      lo[kOffset] = data.lane_right[node] - options.max_lane_excess;
+      hi[kOffset] = data.lane_left[node] + options.max_lane_excess;
     }
 
     // Eq. 3: the initial state is the measured one (clamped into the outer bounds), except roll
@@ -254,6 +258,7 @@ struct PreviewPlanner::Impl {
       z[kYawJerk] = 0.0;
       z[kEnvelopeExcess] = 0.0;
       z[kAdherenceExcess] = 0.0;
+      z[kLaneExcess] = 0.0;
     }
     nlp->point().has_multipliers = false;
   }
@@ -283,6 +288,10 @@ struct PreviewPlanner::Impl {
     interpolate(source.point.z_upper, out.z_upper, kNodeVariables, nodes, 0);
     interpolate(source.point.lambda, out.lambda, kNodeStates, last_node, 0);
     interpolate(source.point.lambda, out.lambda, kPathConstraints, nodes, kNodeStates * last_node);
+    const auto terminal =
+        static_cast<std::ptrdiff_t>(kNodeStates * last_node + kPathConstraints * nodes);
+    std::copy(source.point.lambda.begin() + terminal, source.point.lambda.end(),
+              out.lambda.begin() + terminal);
     out.has_multipliers = true;
   }
 
@@ -312,10 +321,9 @@ struct PreviewPlanner::Impl {
       result.kappa[i] = data.kappa[i];
       result.envelope_excess[i] = z[kEnvelopeExcess];
       result.adherence_excess[i] = z[kAdherenceExcess];
-      result.b_left[i] =
-          data.upper[static_cast<std::size_t>(k * kNodeVariables + kOffset)] + options.lane_margin;
-      result.b_right[i] =
-          data.lower[static_cast<std::size_t>(k * kNodeVariables + kOffset)] - options.lane_margin;
+      result.lane_excess[i] = z[kLaneExcess];
+      result.b_left[i] = data.lane_left[i] + options.lane_margin;
+      result.b_right[i] = data.lane_right[i] - options.lane_margin;
     }
     result.cost = point.objective;
   }
@@ -422,8 +430,9 @@ struct PreviewPlanner::Impl {
 };
 
 void PreviewManoeuvre::resize(std::size_t nodes) {
-  for (auto* series : {&s, &t, &u, &a_x, &j_x, &omega_psi, &a_psi, &j_psi, &phi, &omega_phi, &n,
-                       &alpha, &kappa, &b_left, &b_right, &envelope_excess, &adherence_excess}) {
+  for (auto* series :
+       {&s, &t, &u, &a_x, &j_x, &omega_psi, &a_psi, &j_psi, &phi, &omega_phi, &n, &alpha, &kappa,
+        &b_left, &b_right, &envelope_excess, &adherence_excess, &lane_excess}) {
     series->assign(nodes, 0.0);
   }
 }

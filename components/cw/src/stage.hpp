@@ -35,7 +35,11 @@ inline constexpr int kEnvelopeExcess = vehicle::kModelVariables;
 // leave adherence. Penalised far above the envelope's excess, so it is 0 unless the measured state
 // is already beyond adherence or no plan within it exists at all [-] >= 0.
 inline constexpr int kAdherenceExcess = kEnvelopeExcess + 1;
-inline constexpr int kNodeVariables = kAdherenceExcess + 1;
+// Slack of the lane limits (Eq. 10): how far the plan must go past the lane margin [m] >= 0.
+// Penalised as adherence is: 0 unless the lane cannot be kept (an arc that starts too close to
+// follow, a rider already outside it), so that such a plan is a warning, not a failed solve.
+inline constexpr int kLaneExcess = kAdherenceExcess + 1;
+inline constexpr int kNodeVariables = kLaneExcess + 1;
 
 }  // namespace aras::cw
 
@@ -46,8 +50,10 @@ inline constexpr int kOutDynamics = 0;                              // 8 values:
 inline constexpr int kOutCost = kNodeStates;                        // running cost per metre [s/m]
 inline constexpr int kOutEnvelope = kOutCost + 1;                   // 4 diamond sides, <= 1
 inline constexpr int kOutFriction = kOutEnvelope + kEnvelopeSides;  // ellipse, <= 1
-inline constexpr int kStageOutputs = kOutFriction + 1;
-inline constexpr int kPathConstraints = kEnvelopeSides + 1;
+// n - lane excess <= the left limit, -n - lane excess <= minus the right limit (per node).
+inline constexpr int kOutLane = kOutFriction + 1;
+inline constexpr int kStageOutputs = kOutLane + 2;
+inline constexpr int kPathConstraints = kEnvelopeSides + 3;
 
 // Weights of the cost J = integral over time of (1 + W_a + W_j(j_x) + W_j(j_psi)) dt, with the
 // time term standing for the paper's -u (over a horizon of fixed length, maximising speed is
@@ -57,6 +63,7 @@ struct StageWeights {
   double jerk = 0.0;       // W_j(j) = jerk * ((j/j_c)^2 + (j/j_c)^6) / 2 [-]
   double excess = 0.0;     // per second and envelope unit beyond the envelope (exact penalty) [-]
   double adherence = 0.0;  // per second and unit beyond the friction ellipse (exact penalty) [-]
+  double lane = 0.0;       // per second and metre past the lane limits (exact penalty) [1/m]
 };
 
 struct StageParameters {
@@ -99,13 +106,16 @@ void stage_outputs(const StageParameters& p, const T* z, double kappa, T* out) {
   const T ax_ratio = z[kAccel] / p.friction.ax_max;
   const T ay_ratio = a_y / p.friction.ay_max;
   out[kOutFriction] = ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kAdherenceExcess];
+  out[kOutLane] = z[kOffset] - z[kLaneExcess];
+  out[kOutLane + 1] = -z[kOffset] - z[kLaneExcess];
 
   const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
   out[kOutCost] =
       dt_ds * (1.0 + p.weights.envelope * envelope_cost +
                p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
                                  jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
-               p.weights.excess * z[kEnvelopeExcess] + p.weights.adherence * z[kAdherenceExcess]);
+               p.weights.excess * z[kEnvelopeExcess] + p.weights.adherence * z[kAdherenceExcess] +
+               p.weights.lane * z[kLaneExcess]);
 }
 
 }  // namespace aras::cw::detail

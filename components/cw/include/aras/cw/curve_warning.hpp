@@ -38,6 +38,9 @@ struct WarningOptions {
   // A plan whose adherence excess must grow by more than this anywhere past the recovery time is
   // IMMINENT: it cannot stay inside the friction ellipse [-] > 0.
   double imminent_adherence = 0.02;
+  // The same for the lane: a plan that must go this far past its limits (the margin kept clear of
+  // the lane's border included) is IMMINENT [m] > 0.
+  double imminent_lane_excess = 0.1;
   double recommendation_time = 0.5;  // recommended acceleration: plan a_x this far ahead [s]
   double full_risk_jerk = -8.0;      // initial jerk of a 100 % risk index [m/s^3] < imminent
   double unavailable_after = 1.0;    // no converged plan for this long: UNAVAILABLE [s] >= 0

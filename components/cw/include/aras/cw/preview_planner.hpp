@@ -40,6 +40,10 @@ struct PlannerOptions {
   // The same beyond the friction ellipse: far above excess_weight, so a plan leaves adherence
   // only when nothing else is left [-] > excess_weight.
   double adherence_weight = 1000.0;
+  // The same per metre past the lane limits; a plan may go at most max_lane_excess past them
+  // (into the margin and beyond) rather than fail [1/m] > 0, [m] > 0.
+  double lane_weight = 1000.0;
+  double max_lane_excess = 2.0;
   // The measured roll and roll rate are soft at the plan's start: a deviation of one standard
   // deviation costs this, as seconds of travel. The roll's deviation is the state's roll_std (at
   // least min_roll_std); the roll rate's is roll_rate_std.

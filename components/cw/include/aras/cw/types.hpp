@@ -72,6 +72,8 @@ struct PreviewManoeuvre {
   std::vector<double> envelope_excess;
   // Beyond the friction ellipse (Eq. 9): its left side minus 1, 0 inside adherence [-].
   std::vector<double> adherence_excess;
+  // Past the lane limits (Eq. 10, the lane margin included), 0 inside [m].
+  std::vector<double> lane_excess;
 
   std::size_t size() const { return s.size(); }
   void resize(std::size_t nodes);
