@@ -131,6 +131,26 @@ TEST_F(RiderStates, RollBiasOfATenthOfARadianNeitherBreaksThePlanNorMovesTheWarn
   }
 }
 
+// 120 m before a 40 m clothoid into a 50 m radius curve, at 15 m/s and accelerating at 1 m/s^2:
+// the horizon (10 s at this speed) ends 30 m into the clothoid. There the plan is steady on the
+// road, yawing as the lane's curvature asks at that speed, inside the rider's envelope, and no
+// faster than lets the rider slow comfortably for the arc beyond (it used to end there at
+// 22.7 m/s, yawing at half the curve's rate, 7.4 m/s^2 short of following it).
+TEST_F(RiderStates, HorizonEndsSteadyOnTheRoadAndReadyForWhatLiesBeyond) {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{120.0, 50.0, 60.0, 40.0});
+  const WarningDecision d = judge(road, 0.0, riding(15.0, 1.0));
+  const std::size_t last = plan_.size() - 1;
+  const double arc_comfortable = std::sqrt(options_.planner.envelope_use * 4.0 * 50.0);
+  const double to_arc = 160.0 - plan_.s[last];
+  EXPECT_LE(plan_.u[last], std::sqrt(arc_comfortable * arc_comfortable + 2.0 * 4.0 * to_arc));
+  EXPECT_NEAR(plan_.omega_psi[last], plan_.u[last] * plan_.kappa[last], 1e-6);
+  const double a_y = plan_.u[last] * plan_.omega_psi[last];
+  EXPECT_LE(envelope_use(options_.rider, plan_.a_x[last], a_y), 1.0 + 1e-3);
+  EXPECT_LE(*std::max_element(plan_.envelope_excess.begin(), plan_.envelope_excess.end()), 1e-3);
+  EXPECT_EQ(d.level, WarningLevel::kNone) << d.reason;
+}
+
 // At walking pace, in town and at 36 m/s towards a curve too fast for it, every plan of the
 // approach converges (warm-started, 10 Hz); below warning.min_speed the level is NONE with the
 // reason.
