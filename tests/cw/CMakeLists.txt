@@ -39,6 +39,7 @@ set_tests_properties(cw.aras_plan_cli PROPERTIES TIMEOUT 120)
 # Convergence over the shared roads: its own binary, so that ctest runs it beside the others.
 add_executable(cw_road_sweep_tests road_sweep_test.cpp)
 target_link_libraries(cw_road_sweep_tests PRIVATE aras_cw_core aras_road_core GTest::gtest_main)
+target_include_directories(cw_road_sweep_tests PRIVATE ${CMAKE_SOURCE_DIR}/components/cw/tools)
 target_compile_definitions(cw_road_sweep_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw"
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")

@@ -15,6 +15,7 @@
 #include "aras/road/geometry.hpp"
 #include "aras/road/map.hpp"
 #include "aras/road/road_ahead.hpp"
+#include "planner_road.hpp"
 #include "shipped_options.hpp"
 
 namespace aras::cw {
@@ -22,19 +23,6 @@ namespace {
 
 constexpr double kSpacing = 40.0;          // between planned places [m]
 constexpr double kMaxSteadyLateral = 6.0;  // a rider can corner steadily below this [m/s^2]
-
-RoadAhead planner_road(const road::RoadAhead& ahead, double s) {
-  RoadAhead out;
-  out.s = s;
-  out.spacing = 1.0;
-  for (const auto& sample : ahead.samples) {
-    out.kappa.push_back(sample.kappa);
-    out.b_left.push_back(sample.b_left);
-    out.b_right.push_back(sample.b_right);
-  }
-  out.distance_to_next_curve = ahead.next_curve_start;
-  return out;
-}
 
 struct SweepCounts {
   int places = 0;       // (road, s, speed) planned [-]
@@ -66,7 +54,7 @@ TEST_P(RoadSweep, ColdAndWarmPlansConvergeEverywhereARiderCanBe) {
           if (here > road.length) break;
           const road::RoadAhead ahead =
               road::road_ahead(map, road::LanePosition{&road, lane, here}, ahead_options);
-          const RoadAhead planned = planner_road(ahead, distance);
+          const RoadAhead planned = planner_road(ahead, distance, ahead_options.step);
           if (ahead.samples.empty()) break;
           // A rider following the lane steadily: its curvature over the next half second (a
           // metre-long kink between two geometries is no state a motorcycle can be in).

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "approach.hpp"
 #include "shipped_options.hpp"
@@ -163,21 +165,32 @@ TEST(CurveWarningLogic, FailedPlansHoldTheLevelThenBecomeUnavailable) {
   EXPECT_EQ(warning.update(1.4, plan, 20.0, road).level, WarningLevel::kNone);
 }
 
-// IMMINENT, then the solver keeps overrunning: the shifted plan may hold the level for a while,
-// never for ever. One second after the last converged plan the warning is UNAVAILABLE, naming why,
-// and stays so through 5 s of degraded plans until a plan converges again.
-TEST(CurveWarningLogic, DegradedPlansAgeOutToUnavailable) {
-  WarningOptions options;
-  CurveWarning warning(options, 4.0);
+// A converged plan of three nodes 50 m and 2 s apart at the given speeds, and a road ahead with a
+// curve 60 m away, inside it.
+PreviewManoeuvre three_node_plan(std::vector<double> speeds) {
   PreviewManoeuvre plan;
   plan.resize(3);
   plan.status = PlanStatus::kOk;
   plan.t = {0.0, 2.0, 4.0};
   plan.s = {0.0, 50.0, 100.0};
-  plan.u = {25.0, 20.0, 15.0};
-  plan.j_x = {-6.0, -6.0, -6.0};
+  plan.u = std::move(speeds);
+  return plan;
+}
+
+RoadAhead curve_60_m_ahead() {
   RoadAhead road;
   road.distance_to_next_curve = 60.0;
+  return road;
+}
+
+// IMMINENT, then the solver keeps overrunning: the shifted plan may hold the level for a while,
+// never for ever. One second after the last converged plan the warning is UNAVAILABLE, naming why,
+// and stays so through 5 s of degraded plans until a plan converges again.
+TEST(CurveWarningLogic, DegradedPlansAgeOutToUnavailable) {
+  CurveWarning warning(WarningOptions{}, 4.0);
+  PreviewManoeuvre plan = three_node_plan({25.0, 20.0, 15.0});
+  plan.j_x = {-6.0, -6.0, -6.0};
+  const RoadAhead road = curve_60_m_ahead();
   warning.update(0.0, plan, 25.0, road);
   ASSERT_EQ(warning.update(0.1, plan, 25.0, road).level, WarningLevel::kImminent);
   plan.status = PlanStatus::kDegraded;
@@ -202,14 +215,8 @@ TEST(CurveWarningLogic, DegradedPlansAgeOutToUnavailable) {
 // A shifted plan the vehicle has ridden more than half of is no plan, however recent.
 TEST(CurveWarningLogic, ShiftedPlanRiddenPastHalfIsUnavailable) {
   CurveWarning warning(WarningOptions{}, 4.0);
-  PreviewManoeuvre plan;
-  plan.resize(3);
-  plan.status = PlanStatus::kOk;
-  plan.t = {0.0, 2.0, 4.0};
-  plan.s = {0.0, 50.0, 100.0};
-  plan.u = {25.0, 25.0, 25.0};
-  RoadAhead road;
-  road.distance_to_next_curve = 60.0;
+  PreviewManoeuvre plan = three_node_plan({25.0, 25.0, 25.0});
+  const RoadAhead road = curve_60_m_ahead();
   EXPECT_EQ(warning.update(0.0, plan, 25.0, road).level, WarningLevel::kNone);
   plan.status = PlanStatus::kDegraded;
   plan.s = {40.0, 50.0, 100.0};
@@ -225,14 +232,8 @@ TEST(CurveWarningLogic, ShiftedPlanRiddenPastHalfIsUnavailable) {
 TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSlowestPoint) {
   auto level_for = [](double speed) {
     CurveWarning warning(WarningOptions{}, 4.0);
-    PreviewManoeuvre plan;
-    plan.resize(3);
-    plan.status = PlanStatus::kOk;
-    plan.t = {0.0, 2.0, 4.0};
-    plan.s = {0.0, 50.0, 100.0};
-    plan.u = {20.0, 15.0, 15.0};
-    RoadAhead road;
-    road.distance_to_next_curve = 60.0;
+    PreviewManoeuvre plan = three_node_plan({20.0, 15.0, 15.0});
+    const RoadAhead road = curve_60_m_ahead();
     warning.update(0.0, plan, 20.0, road);
     plan.status = PlanStatus::kDegraded;
     return warning.update(0.1, plan, speed, road).level;

@@ -24,6 +24,7 @@
 #include "aras/runtime/cli.hpp"
 #include "aras/runtime/paths.hpp"
 #include "aras/runtime/statistics.hpp"
+#include "planner_road.hpp"
 
 namespace {
 
@@ -104,19 +105,6 @@ std::unique_ptr<CLI::App> command_line(Arguments& a) {
   step->needs(approach);
   aras::runtime::add_config_option(*app, a.config, "cw/cw.yaml");
   return app;
-}
-
-aras::cw::RoadAhead to_planner(const aras::road::RoadAhead& ahead, double s, double step) {
-  aras::cw::RoadAhead road;
-  road.s = s;
-  road.spacing = step;
-  for (const auto& sample : ahead.samples) {
-    road.kappa.push_back(sample.kappa);
-    road.b_left.push_back(sample.b_left);
-    road.b_right.push_back(sample.b_right);
-  }
-  road.distance_to_next_curve = ahead.next_curve_start;
-  return road;
 }
 
 Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& p,
@@ -296,8 +284,8 @@ int run(const Arguments& args) {
     aras::road::RoadAheadOptions ahead_options = road_options;
     ahead_options.length = std::max(road_options.length, horizon);
     const aras::road::RoadAhead ahead = aras::road::road_ahead(map, here, ahead_options);
-    const aras::cw::RoadAhead planner_road =
-        to_planner(ahead, args.s0 + travelled, ahead_options.step);
+    const aras::cw::RoadAhead planned_road =
+        aras::cw::planner_road(ahead, args.s0 + travelled, ahead_options.step);
 
     aras::cw::VehicleState state;
     state.speed = std::sqrt(std::max(args.speed * args.speed + 2.0 * args.ax * travelled, 0.25));
@@ -312,10 +300,10 @@ int run(const Arguments& args) {
     if (k > 0) time += 2.0 * step / (previous_speed + state.speed);
     previous_speed = state.speed;
 
-    const aras::cw::PreviewManoeuvre& plan = planner.plan(state, planner_road);
+    const aras::cw::PreviewManoeuvre& plan = planner.plan(state, planned_road);
     const aras::cw::WarningDecision decision =
-        args.approach ? warning.update(time, plan, state.speed, planner_road)
-                      : warning.assess(plan, state.speed, planner_road);
+        args.approach ? warning.update(time, plan, state.speed, planned_road)
+                      : warning.assess(plan, state.speed, planned_road);
     solve_ms.push_back(plan.solve_time * 1e3);
     iterations.push_back(plan.iterations);
     if (args.json) {
