@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 
 #include "aras/runtime/node.hpp"
@@ -62,6 +63,26 @@ TEST(NodeLoop, AJobRunsOffTheLoopWhileTimersKeepTicking) {
   EXPECT_EQ(done_thread, std::this_thread::get_id());
   // 200 ms of job at 100 Hz: the loop went on (a behaviour, not a rate: any load passes).
   EXPECT_GE(ticks_during_job, 2);
+  EXPECT_FALSE(node.job_running());
+}
+
+// A job that throws does not take the worker thread (and the process) down: spin() rethrows it
+// on the loop's thread, where the node's error handling reports it.
+TEST(NodeLoop, AJobsExceptionEndsSpinOnTheLoopThread) {
+  Node node(test_options());
+  bool started = false;
+  node.every(0.01, [&] {
+    if (!started) {
+      started = true;
+      node.start_job([] { throw std::runtime_error("solver exploded"); }, [] {});
+    }
+  });
+  try {
+    node.spin();
+    ADD_FAILURE() << "spin() returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "solver exploded");
+  }
   EXPECT_FALSE(node.job_running());
 }
 

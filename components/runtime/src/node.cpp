@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <exception>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -271,9 +272,16 @@ void Node::worker_loop() {
       job.swap(job_);
       done.swap(job_done_);
     }
-    job();
-    post([this, done = std::move(done)] {
+    // A job's exception is the loop's: rethrown there, it ends spin() as any callback's would.
+    std::exception_ptr error;
+    try {
+      job();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    post([this, done = std::move(done), error] {
       job_running_.store(false);
+      if (error) std::rethrow_exception(error);
       if (done) done();
     });
   }
