@@ -76,15 +76,19 @@ warning:
   imminent_excess: 0.05     # [-]
   excess_recovery_time: 0.5 # [s]
   excess_horizon: 3.0       # [s]
-  imminent_adherence: 0.02  # the same for the friction ellipse, anywhere in the plan [-]
-  imminent_lane_excess: 0.1 # and for the lane limits, anywhere in the plan [m]
+  # The same for the friction ellipse (its squared norm: 0.02 is 1 % past adherence) and for the
+  # lane limits, anywhere in the plan past excess_recovery_time [-], [m].
+  imminent_adherence: 0.02
+  imminent_lane_excess: 0.1
   recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
   unavailable_after: 1.0    # no converged plan for this long: UNAVAILABLE [s]
   stale_plan_fraction: 0.5  # ridden past this much of the last converged plan: UNAVAILABLE [-]
-  # A degraded plan (solver overran or failed, the last one shifted) is judged by the braking it
-  # takes from the current speed to the plan's slowest point, as a fraction of the rider's
-  # comfortable braking: CAUTIONARY from the first, IMMINENT from the second [-].
-  stale_cautionary_braking: 0.6
-  stale_imminent_braking: 0.75
+  # A degraded plan (solver overran or failed, the last one shifted) is judged by the hardest
+  # constant braking that takes the current speed down to the plan's speed at a node at least
+  # stale_lookahead_time ahead, as a fraction of the rider's comfortable braking: CAUTIONARY from
+  # the first, IMMINENT from the second (where the initial jerk gives them on converged plans).
+  stale_cautionary_braking: 0.6    # [-]
+  stale_imminent_braking: 0.75     # [-]
+  stale_lookahead_time: 0.5        # [s]
   min_speed: 3.0            # below it the curve warning says NONE, "does not judge" [m/s]

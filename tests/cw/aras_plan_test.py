@@ -24,8 +24,13 @@ def run(args):
                           stdin=subprocess.DEVNULL)
 
 
+def plan_untimed(args):
+    """A behaviour run: solves to convergence whatever the machine's load (--untimed)."""
+    return run(args + ["--untimed"])
+
+
 def main(plan, road, tunnels):
-    one = run([plan, "--road", road, "--s0", "300", "--speed", "25", "--json"])
+    one = plan_untimed([plan, "--road", road, "--s0", "300", "--speed", "25", "--json"])
     check(one.returncode == 0, "plan failed: " + one.stderr)
     lines = one.stdout.splitlines()
     check(len(lines) == 1, "one JSON object on one line, got %d lines" % len(lines))
@@ -55,12 +60,13 @@ def main(plan, road, tunnels):
     check(min(preview["u"]) < 17.0, "slows for the 60 m curve: %g" % min(preview["u"]))
 
     # Too fast, close to the curve: a warning.
-    close = json.loads(run([plan, "--road", road, "--s0", "350", "--speed", "25",
-                            "--json"]).stdout)
+    close = json.loads(plan_untimed([plan, "--road", road, "--s0", "350", "--speed", "25",
+                                     "--json"]).stdout)
     check(close["warning"]["level"] in ("cautionary", "imminent"),
           "54 m before the curve at 25 m/s: %r" % close["warning"])
     check(close["warning"]["recommended_accel"] < 0, "advice to slow down")
-    check(close["warning"]["reason"] != "", "every level carries its reason: %r" % close["warning"])
+    check(close["warning"]["reason"] != "",
+          "every level carries its reason: %r" % close["warning"])
 
     # At the road's end there is no plan: unavailable, with the reason, and no arrays of zeros.
     end = run([plan, "--road", road, "--s0", "719", "--speed", "25", "--json"])
@@ -75,18 +81,18 @@ def main(plan, road, tunnels):
 
     # The default lane is one a motorcycle fits in: on the tunnels road the outermost right lane
     # has no width before s = 150 m, so the next one is driven.
-    tunnel = json.loads(run([plan, "--road", tunnels, "--s0", "60", "--speed", "10",
-                             "--json"]).stdout)
+    tunnel = json.loads(plan_untimed([plan, "--road", tunnels, "--s0", "60", "--speed", "10",
+                                      "--json"]).stdout)
     check(tunnel["status"] == "ok", "tunnels at s = 60: %r" % tunnel["warning"])
-    lane = json.loads(run([plan, "--road", tunnels, "--s0", "200", "--speed", "10", "--lane",
-                           "-1", "--json"]).stdout)
+    lane = json.loads(plan_untimed([plan, "--road", tunnels, "--s0", "200", "--speed", "10",
+                                    "--lane", "-1", "--json"]).stdout)
     check(lane["status"] == "ok", "--lane -1: %r" % lane["warning"])
-    novice = json.loads(run([plan, "--road", road, "--s0", "250", "--speed", "25", "--json",
-                             "--profile", "novice"]).stdout)
+    novice = json.loads(plan_untimed([plan, "--road", road, "--s0", "250", "--speed", "25",
+                                      "--json", "--profile", "novice"]).stdout)
     check(novice["profile"]["ay_max"] == 3.0, "--profile novice")
 
-    approach = run([plan, "--road", road, "--s0", "300", "--speed", "25", "--approach", "60",
-                    "--step", "5", "--json"])
+    approach = plan_untimed([plan, "--road", road, "--s0", "300", "--speed", "25",
+                             "--approach", "60", "--step", "5", "--json"])
     check(approach.returncode == 0, "approach failed: " + approach.stderr)
     lines = approach.stdout.splitlines()
     summary = json.loads(lines[-1])["summary"]
@@ -103,7 +109,8 @@ def main(plan, road, tunnels):
     # the heap (SIGSEGV in the PreviewPlanner constructor, before).
     def small_stack():
         resource.setrlimit(resource.RLIMIT_STACK, (64 << 10, 64 << 10))
-    small = subprocess.run([plan, "--road", road, "--s0", "300", "--speed", "25", "--json"],
+    small = subprocess.run([plan, "--road", road, "--s0", "300", "--speed", "25", "--json",
+                            "--untimed"],
                            capture_output=True, text=True, timeout=120, preexec_fn=small_stack)
     check(small.returncode == 0 and json.loads(small.stdout)["status"] == "ok",
           "ulimit -s 64: exit %d, %s" % (small.returncode, small.stderr[-200:]))

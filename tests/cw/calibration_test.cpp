@@ -93,7 +93,7 @@ TEST_P(Calibration, TooFastIsWarnedInTimeAndThePreviewFollowerNever) {
               holding.first_warning_time < 0 ? "none" : "");
   if (holding.first_warning_time >= 0) {
     std::printf("%.2f s before the curve's start (%.2f s before |kappa| = %.3f)",
-                holding.first_warning_time, holding.first_warning_time - curve_begins(a) / a.speed,
+                holding.first_warning_time, holding.first_warning_time + curve_begins(a) / a.speed,
                 kCurveCurvature);
   }
   std::printf(", preview follower %s\n", following.follower_warned ? "WARNED" : "not warned");

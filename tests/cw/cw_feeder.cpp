@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
     auto& state_writer = node.advertise(aras::bus::kVehicleState);
     auto& road_writer = node.advertise(aras::bus::kRoadAhead);
     const aras::vehicle::VehicleParameters vehicle;
+    const double start = node.now();  // simulated time: 0, the first step's
+    auto position = [&] { return speed * (node.now() - start); };
     node.subscribe(
         aras::bus::kWarning,
         [&](const aras::msg::Warning& w) {
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
                                             {"distance_to_event", w.distance_to_event()},
                                             {"time_to_event", w.time_to_event()},
                                             {"recommended_accel", w.recommended_accel()},
-                                            {"reason", w.reason()}};
+                                            {"reason", w.reason()},
+                                            {"rider_to_curve", distance - position()}};
           std::printf("%s\n", aras::runtime::dump_json(line).c_str());
           std::fflush(stdout);
         },
@@ -67,8 +70,6 @@ int main(int argc, char** argv) {
           std::fflush(stdout);
         },
         aras::runtime::Node::InputRole::kOptional);
-    const double start = node.now();  // simulated time: 0, the first step's
-    auto position = [&] { return speed * (node.now() - start); };
     aras::msg::VehicleState state;
     state.valid(true);
     node.every(0.01, [&] {

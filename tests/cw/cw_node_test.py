@@ -65,14 +65,15 @@ def wall_approach_under_load(cw, feeder, hogs):
             if sample["topic"] != "aras/warning":
                 continue
             warnings.append(sample)
-            if sample["distance_to_event"] == 0.0:
+            if sample["rider_to_curve"] <= 0.0:
                 break  # in the curve
-        last = [w for w in warnings if 0.0 < w["distance_to_event"] <= 1.5 * speed]
+        # Where the rider is, by the feeder's own ride: an UNAVAILABLE sample has no distance.
+        last = [w for w in warnings if 0.0 < w["rider_to_curve"] <= 1.5 * speed]
         check(len(last) >= 5, "%d warnings in the last 1.5 s before the curve (%d hogs)"
               % (len(last), hogs))
         silent = [w for w in last if w["level"] == NONE]
         check(not silent, "NONE %.0f m before the curve with %d hogs: %r"
-              % (silent[0]["distance_to_event"], hogs, silent[0]) if silent else "")
+              % (silent[0]["rider_to_curve"], hogs, silent[0]) if silent else "")
         return [w["level"] for w in last]
     finally:
         for process in (rider, node):

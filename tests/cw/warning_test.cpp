@@ -227,9 +227,9 @@ TEST(CurveWarningLogic, ShiftedPlanRiddenPastHalfIsUnavailable) {
   EXPECT_NE(d.reason.find("ridden past 50 %"), std::string::npos) << d.reason;
 }
 
-// A degraded plan is judged by the braking from the rider's current speed to the plan's slowest
-// point, as a share of comfortable braking (0.6 CAUTIONARY, 0.75 IMMINENT), not by its stale jerk.
-TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSlowestPoint) {
+// A degraded plan is judged by the braking from the rider's current speed to the plan's speeds
+// ahead, as a share of comfortable braking (0.6 CAUTIONARY, 0.75 IMMINENT), not by its stale jerk.
+TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSpeedsAhead) {
   auto level_for = [](double speed) {
     CurveWarning warning(WarningOptions{}, 4.0);
     PreviewManoeuvre plan = three_node_plan({20.0, 15.0, 15.0});

@@ -4,6 +4,7 @@
 //   aras-cw [--config FILE]   (default: config/cw/cw.yaml of the installation or source tree)
 // A bad configuration is a one-line error and exit code 2, before the node joins the bus.
 #include <string>
+#include <utility>
 
 #include "aras/cw/curve_warning_function.hpp"
 #include "aras/cw/options.hpp"
@@ -153,12 +154,14 @@ int run(const ConfigNode& config) {
     warning_writer.publish(warning_sample);
     node.set_health(out.health.state, out.health.reason);
   };
-  // The solve runs on the node's worker, so that inputs, health and the watchdog go on during a
-  // long one; a period that finds it still running is judged on the last plan (skip, never
-  // queue). In lockstep a step waits for its solve, so the decisions do not depend on the load.
+  // On the wall clock the solve runs on the node's worker, so that inputs, health and the watchdog
+  // go on during a long one; a period that finds it still running is judged on the last plan
+  // (skip, never queue). In lockstep a step waits for its solve; in free-running simulated time
+  // the step solves on the loop: either way the decisions do not depend on the machine's load.
+  const bool off_the_loop = node_options.clock != aras::runtime::ClockMode::kSim;
+  aras::cw::StateInput state_now;  // this period's inputs, swapped in: their buffers are reused
+  aras::cw::RoadInput road_now;
   node.every(period, [&] {
-    aras::cw::StateInput state_now;
-    aras::cw::RoadInput road_now;
     state_now.freshness = freshness(have_state, state_input);
     road_now.freshness = freshness(have_road, road_input);
     to_core(state, road, state_now);
@@ -167,8 +170,12 @@ int run(const ConfigNode& config) {
       publish(function.overrun(node.now(), state_now, road_now));
       return;
     }
-    state_in = std::move(state_now);
-    road_in = std::move(road_now);
+    std::swap(state_in, state_now);
+    std::swap(road_in, road_now);
+    if (!off_the_loop) {
+      publish(function.step(node.now(), state_in, road_in));
+      return;
+    }
     aras::cw::StepOutput out;
     if (!function.prepare(state_in, road_in, out)) {
       publish(out);

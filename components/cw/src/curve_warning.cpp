@@ -34,14 +34,18 @@ double growth(const PreviewManoeuvre& plan, const std::vector<double>& slack, do
   return most;
 }
 
-// The constant deceleration that takes `speed` down to the plan's slowest speed where the plan
-// reaches it; 0 when the plan asks for no slowing [m/s^2].
-double braking_to_slowest(const PreviewManoeuvre& plan, double speed) {
-  const auto slowest = std::min_element(plan.u.begin() + 1, plan.u.end());
-  const auto k = static_cast<std::size_t>(slowest - plan.u.begin());
-  const double distance = plan.s[k] - plan.s[0];
-  if (*slowest >= speed || distance <= 0.0) return 0.0;
-  return (speed * speed - *slowest * *slowest) / (2.0 * distance);
+// The hardest constant deceleration the plan's speeds ask of a rider at `speed`: the most, over
+// the plan's nodes at least `lookahead` metres ahead, of what takes `speed` down to the node's
+// speed by the node. Nearer nodes are left out: there the shifted plan's speeds belong to the
+// state it was planned from, not to the road [m/s^2].
+double braking_needed(const PreviewManoeuvre& plan, double speed, double lookahead) {
+  double most = 0.0;
+  for (std::size_t k = 1; k < plan.size(); ++k) {
+    const double distance = plan.s[k] - plan.s[0];
+    if (distance < lookahead || distance <= 0.0 || plan.u[k] >= speed) continue;
+    most = std::max(most, (speed * speed - plan.u[k] * plan.u[k]) / (2.0 * distance));
+  }
+  return most;
 }
 
 std::string format(const char* pattern, double a, double b = 0.0) {
@@ -118,11 +122,12 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
   if (plan.status == PlanStatus::kDegraded) {
     // The shifted plan's jerk belongs to the state it was planned from; its speeds ahead still
     // say what the curve allows.
-    const double braking = braking_to_slowest(plan, speed) / comfortable_braking_;
+    const double braking =
+        braking_needed(plan, speed, options_.stale_lookahead_time * speed) / comfortable_braking_;
     d.risk_index = 100.0 * std::clamp(braking, 0.0, 1.0);
     const char* what =
-        "preview degraded (%s): reaching the last plan's slowest point needs "
-        "%.0f %% of comfortable braking";
+        "preview degraded (%s): slowing to the last plan's speeds needs %.0f %% of comfortable "
+        "braking";
     char text[256];
     std::snprintf(text, sizeof text, what, *plan.failure != '\0' ? plan.failure : "no new plan",
                   100.0 * braking);
@@ -144,13 +149,16 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
   if (adherence > options_.imminent_adherence) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
-    d.reason = format("the preview cannot stay inside tyre adherence (%.0f %% of it)",
-                      100.0 * (1.0 + adherence + plan.adherence_excess[0]));
+    // The ellipse's left side is the squared norm of the accelerations over their limits.
+    d.reason = format("the preview cannot stay inside tyre adherence (%.0f %% of its limit)",
+                      100.0 * std::sqrt(1.0 + adherence + plan.adherence_excess[0]));
   } else if (lane > options_.imminent_lane_excess) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
-    d.reason = format("the preview cannot stay in the lane (%.2f m past its limit)",
-                      lane + plan.lane_excess[0]);
+    d.reason = format(
+        "the preview cannot keep to the lane: %.2f m past its limit (the border less "
+        "the lane margin)",
+        lane + plan.lane_excess[0]);
   } else if (excess > options_.imminent_excess) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
@@ -193,7 +201,9 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
     last_good_at_ = now;
     last_good_start_ = plan.s.front();
     last_good_end_ = plan.s.back();
-  } else if (last_good_at_ < 0.0 || since_good >= options_.unavailable_after) {
+  } else if (last_good_at_ < 0.0) {
+    return unavailable("no converged preview manoeuvre yet");
+  } else if (since_good >= options_.unavailable_after) {
     return unavailable(format("no converged preview manoeuvre for %.1f s", since_good));
   } else if (plan.s.front() - last_good_start_ >=
              options_.stale_plan_fraction * (last_good_end_ - last_good_start_)) {
@@ -204,7 +214,9 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
   const WarningLevel judged = d.level;
   // A shifted old plan may raise the level but never lower it.
   d.level = filter_.update(now, judged, degraded);
-  if (d.level != judged) {
+  if (d.level == WarningLevel::kCautionary && judged == WarningLevel::kImminent) {
+    d.reason = "cautionary first (one level per step); " + d.reason;
+  } else if (d.level != judged) {
     d.reason = std::string(to_string(d.level)) + " held" +
                (degraded ? " through a degraded preview" : " for the hold time") +
                (d.reason.empty() ? "" : "; " + d.reason);

@@ -97,23 +97,23 @@ double CurveWarningFunction::ride_to(const StateInput& state) {
   return ridden_;
 }
 
-RoadAhead CurveWarningFunction::moved_road(const StateInput& state, const RoadInput& road,
-                                           double s) const {
-  RoadAhead ahead = road.ahead;
+void CurveWarningFunction::place_road(const StateInput& state, const RoadInput& road, double s,
+                                      RoadAhead& ahead) {
   ahead.s = s;
   ahead.offset = 0.0;
+  ahead.spacing = road.ahead.spacing;
+  ahead.distance_to_next_curve = road.ahead.distance_to_next_curve;
   // The road ahead was matched from the state of its stamp; the vehicle has moved on since (by at
   // most half the road ahead, so that enough is left to plan on).
   if (road.stamp_ns != 0 && state.stamp_ns > road.stamp_ns) {
-    ahead.offset =
-        std::clamp(state.state.speed *
-                       runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - road.stamp_ns)),
-                   0.0, 0.5 * ahead.length());
+    const double travelled =
+        state.state.speed *
+        runtime::ns_to_s(static_cast<std::int64_t>(state.stamp_ns - road.stamp_ns));
+    ahead.offset = std::clamp(travelled, 0.0, 0.5 * road.ahead.length());
     if (ahead.distance_to_next_curve > 0.0) {
       ahead.distance_to_next_curve = std::max(0.0, ahead.distance_to_next_curve - ahead.offset);
     }
   }
-  return ahead;
 }
 
 bool CurveWarningFunction::prepare(const StateInput& state, const RoadInput& road,
@@ -125,7 +125,11 @@ bool CurveWarningFunction::prepare(const StateInput& state, const RoadInput& roa
     out.health = {HealthState::kDegraded, why};
     return false;
   }
-  road_ = moved_road(state, road, ride_to(state));
+  // Copy-assigned: the samples reuse road_'s capacity, no allocation per plan.
+  road_.kappa = road.ahead.kappa;
+  road_.b_left = road.ahead.b_left;
+  road_.b_right = road.ahead.b_right;
+  place_road(state, road, ride_to(state), road_);
   state_ = state.state;
   return true;
 }
@@ -166,7 +170,8 @@ StepOutput CurveWarningFunction::overrun(double now, const StateInput& state,
     out.warning = warning_.update(now, last_plan_, state.state.speed, road_);
   } else {
     move_plan(last_plan_, s, moved_plan_);
-    out.warning = warning_.update(now, moved_plan_, state.state.speed, moved_road(state, road, s));
+    place_road(state, road, s, overrun_road_);
+    out.warning = warning_.update(now, moved_plan_, state.state.speed, overrun_road_);
   }
   out.health = {HealthState::kDegraded, "planning overran its period: judged on the last plan"};
   return out;

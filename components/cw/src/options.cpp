@@ -91,6 +91,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.stale_plan_fraction = warning.number("stale_plan_fraction", 0.01, 1.0);
   w.stale_cautionary_braking = warning.number("stale_cautionary_braking", 0.05, 5.0);
   w.stale_imminent_braking = warning.number("stale_imminent_braking", 0.05, 5.0);
+  w.stale_lookahead_time = warning.number("stale_lookahead_time", 0.0, 5.0);
   w.min_speed = warning.number("min_speed", 0.0, 30.0);
   if (warning.has("curve_curvature")) {
     throw ConfigError(warning.where("curve_curvature") +

@@ -39,7 +39,7 @@ inline constexpr int kTerminalConstraints = 2;
 
 struct NlpDimensions {
   int nodes = 0;        // N + 1
-  int variables = 0;    // 12 (N + 1)
+  int variables = 0;    // 13 (N + 1)
   int constraints = 0;  // 8 N + 7 (N + 1) + 2
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;

@@ -230,7 +230,7 @@ struct PreviewPlanner::Impl {
   }
 
   // A guess that respects the envelope: the initial speed capped by the comfortable speed
-  // profile, steady cornering on each node's curvature; roll and its rate as measured at node 0.
+  // profile, steady cornering on each node's curvature (node 0's roll too: it is soft).
   void cold_start(const VehicleState& state, const RoadAhead& road, double ds) {
     auto& x = nlp->point().x;
     const int nodes = nlp->dims().nodes;
@@ -383,10 +383,17 @@ struct PreviewPlanner::Impl {
     unconverged_in_a_row = converged ? 0 : unconverged_in_a_row + 1;
     if (!converged) result.failure = failure_text(status);
     if (converged || nlp->iterate_usable()) {
-      warm = GridPoint{nlp->point(), road.s, ds, true};
+      // Copy-assigned, so the points' vectors keep their capacity: no allocation per plan.
+      warm.point = nlp->point();
+      warm.s0 = road.s;
+      warm.ds = ds;
+      warm.valid = true;
     }
     if (converged) {
-      last = warm;
+      last.point = warm.point;
+      last.s0 = warm.s0;
+      last.ds = warm.ds;
+      last.valid = true;
       write_result(last.point, road.s, ds);
       result.status = PlanStatus::kOk;
     } else if (last.valid) {

@@ -1,7 +1,7 @@
 // aras-plan: the offline preview-manoeuvre planner on an OpenDRIVE road.
 //   aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2] [--n M]
 //             [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE] [--json]
-//             [--approach D --step M] [--config FILE]
+//             [--untimed] [--approach D --step M] [--config FILE]
 // Plans once (or every M metres over D metres, warm-started as the node does) in a driving lane:
 // by default the road's right-hand driving lane that is wide enough at s0. Bad input, an
 // impossible initial state included: one line on stderr, exit 2 (runtime/cli.hpp).
@@ -34,9 +34,9 @@ using aras::runtime::percentile;
 
 constexpr const char* kUsage =
     "usage: aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2]\n"
-    "                 [--n M]"
-    "                 [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE]\n"
-    "                 [--json] [--approach D --step M] [--config FILE]";
+    "                 [--n M] [--alpha RAD] [--roll RAD] [--yaw-rate RADPS]\n"
+    "                 [--profile NAME|FILE] [--json] [--untimed] [--approach D --step M]\n"
+    "                 [--config FILE]";
 
 struct Arguments {
   std::string road_file;
@@ -52,6 +52,7 @@ struct Arguments {
   std::optional<std::string> profile;
   std::string config;
   bool json = false;
+  bool untimed = false;
 };
 
 // Bounds, so that one argument cannot ask for unbounded work.
@@ -94,6 +95,9 @@ std::unique_ptr<CLI::App> command_line(Arguments& a) {
       ->check(any_number());
   app->add_option("--profile", a.profile, "rider profile, by name or file")->type_name("NAME|FILE");
   app->add_flag("--json", a.json, "the plan as one JSON object");
+  app->add_flag("--untimed", a.untimed,
+                "solve to convergence within the iteration cap, without the wall-time caps (the "
+                "results then do not depend on the machine's load)");
   CLI::Option* approach =
       app->add_option("--approach", a.approach, "plan every --step metres over D metres [m]")
           ->type_name("D")
@@ -243,6 +247,7 @@ int run(const Arguments& args) {
 
   aras::cw::PreviewPlanner planner(options.planner, options.vehicle, options.rider,
                                    options.friction);
+  if (args.untimed) planner.remove_time_caps();
   aras::cw::CurveWarning warning(options.warning, options.rider.ax_brake_max);
 
   const int lane = args.lane ? *args.lane : aras::road::default_lane(road, args.s0);

@@ -9,7 +9,7 @@
 // is past the envelope on a straight.
 //
 // A plan that is only the last converged one shifted (the solver overran or failed) is judged by
-// the speed it asked for ahead against the rider's current speed, may raise the level but not
+// the speeds it asked for ahead against the rider's current speed, may raise the level but not
 // lower it, and ages out: UNAVAILABLE once no plan has converged for unavailable_after, or once the
 // vehicle has ridden past stale_plan_fraction of the last converged plan.
 #pragma once
@@ -35,8 +35,9 @@ struct WarningOptions {
   double imminent_excess = 0.05;
   double excess_recovery_time = 0.5;  // the plan's first seconds are its way out of the state [s]
   double excess_horizon = 3.0;        // how far ahead the excess is looked for [s] > recovery
-  // A plan whose adherence excess must grow by more than this anywhere past the recovery time is
-  // IMMINENT: it cannot stay inside the friction ellipse [-] > 0.
+  // A plan whose adherence excess (in the ellipse's squared norm: 0.02 is 1 % past the limit) must
+  // grow by more than this anywhere past the recovery time is IMMINENT: it cannot stay inside the
+  // friction ellipse [-] > 0.
   double imminent_adherence = 0.02;
   // The same for the lane: a plan that must go this far past its limits (the margin kept clear of
   // the lane's border included) is IMMINENT [m] > 0.
@@ -47,10 +48,14 @@ struct WarningOptions {
   // Once the vehicle is this far along the last converged plan (fraction of its length), a
   // shifted copy of it is no plan: UNAVAILABLE [-] in (0, 1].
   double stale_plan_fraction = 0.5;
-  // Judging a shifted plan: the deceleration from the current speed to the plan's slowest point,
-  // as a fraction of the rider's comfortable braking, that gives CAUTIONARY and IMMINENT [-].
+  // Judging a shifted plan: the hardest constant deceleration that takes the current speed down
+  // to the plan's speed at one of its nodes at least stale_lookahead_time of travel ahead, as a
+  // fraction of the rider's comfortable braking, gives CAUTIONARY and IMMINENT. On converged plans
+  // of constant-speed approaches it reaches 0.6 where the initial jerk gives CAUTIONARY and 0.75
+  // where it gives IMMINENT [-], [s].
   double stale_cautionary_braking = 0.6;
   double stale_imminent_braking = 0.75;  // > stale_cautionary_braking
+  double stale_lookahead_time = 0.5;
   // Below this speed a motorcycle is manoeuvring, not cornering: NONE with the reason [m/s] >= 0.
   double min_speed = 3.0;
 };

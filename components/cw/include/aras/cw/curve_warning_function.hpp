@@ -82,8 +82,10 @@ class CurveWarningFunction {
  private:
   // Distance ridden at `state`'s stamp (see ridden_), advancing ridden_ [m].
   double ride_to(const StateInput& state);
-  // `road` on the plan's s axis at `s`, moved on by the travel since the road's stamp.
-  RoadAhead moved_road(const StateInput& state, const RoadInput& road, double s) const;
+  // Places `ahead` (road's samples, or none when only its distances are needed) on the plan's s
+  // axis at `s`, moved on by the travel since the road's stamp.
+  static void place_road(const StateInput& state, const RoadInput& road, double s,
+                         RoadAhead& ahead);
 
   PreviewPlanner planner_;
   CurveWarning warning_;
@@ -92,6 +94,7 @@ class CurveWarningFunction {
   const PreviewManoeuvre* plan_ = nullptr;  // plan()'s result, until the next plan()
   // What overrun() judges: the last plan finish() saw, and the same moved to the vehicle.
   PreviewManoeuvre last_plan_, moved_plan_;
+  RoadAhead overrun_road_;  // the road ahead's distances for overrun(), without its samples
   // The plan's s axis: distance ridden since start (speed integrated over state stamps). The
   // road's own s restarts on every road and runs backwards on lanes driven against it, so it
   // cannot carry the warm start from one plan to the next.
