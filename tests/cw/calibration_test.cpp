@@ -50,7 +50,7 @@ struct Outcome {
 class Calibration : public ::testing::TestWithParam<Approach> {
  protected:
   Outcome ride(const Approach& a, Rider rider) {
-    const double start = 7.0 * a.speed;  // 7 s before the curve: no case is warned earlier
+    const double start = 5.0 * a.speed;  // 5 s before the curve: no case is warned earlier
     SyntheticRoad road;
     road.curves.push_back(Curve{start, a.radius, 60.0, a.transition});
     planner_.reset();
@@ -98,8 +98,8 @@ TEST_P(Calibration, TooFastIsWarnedInTimeAndThePreviewFollowerNever) {
   }
   std::printf(", preview follower %s\n", following.follower_warned ? "WARNED" : "not warned");
   EXPECT_FALSE(following.follower_warned);
-  // The ride starts 7 s before the curve: a warning at the first plans would be a censored time.
-  EXPECT_LT(holding.first_warning_time, 6.5);
+  // The ride starts 5 s before the curve: a warning at the first plans would be a censored time.
+  EXPECT_LT(holding.first_warning_time, 4.8);
   const double excess = a.speed / comfortable;
   if (excess <= 0.95) {
     EXPECT_LT(holding.first_warning_time, 0.0) << "a speed the curve allows was warned";
