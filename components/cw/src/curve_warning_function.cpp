@@ -36,28 +36,11 @@ void move_plan(const PreviewManoeuvre& from, double s, PreviewManoeuvre& to) {
   while (first + 2 < from.size() && from.s[first + 1] <= s) ++first;
   const std::size_t count = from.size() - first;
   to.resize(count);  // within the capacity of a full plan: no allocation
-  auto copy = [&](const std::vector<double>& a, std::vector<double>& b) {
-    std::copy(a.begin() + static_cast<std::ptrdiff_t>(first), a.end(), b.begin());
-  };
-  for (auto [a, b] : {std::pair{&from.s, &to.s},
-                      {&from.t, &to.t},
-                      {&from.u, &to.u},
-                      {&from.a_x, &to.a_x},
-                      {&from.j_x, &to.j_x},
-                      {&from.omega_psi, &to.omega_psi},
-                      {&from.a_psi, &to.a_psi},
-                      {&from.j_psi, &to.j_psi},
-                      {&from.phi, &to.phi},
-                      {&from.omega_phi, &to.omega_phi},
-                      {&from.n, &to.n},
-                      {&from.alpha, &to.alpha},
-                      {&from.kappa, &to.kappa},
-                      {&from.b_left, &to.b_left},
-                      {&from.b_right, &to.b_right},
-                      {&from.envelope_excess, &to.envelope_excess},
-                      {&from.adherence_excess, &to.adherence_excess},
-                      {&from.lane_excess, &to.lane_excess}}) {
-    copy(*a, *b);
+  const auto source = from.series();
+  const auto target = to.series();
+  for (std::size_t i = 0; i < PreviewManoeuvre::kSeries; ++i) {
+    std::copy(source[i]->begin() + static_cast<std::ptrdiff_t>(first), source[i]->end(),
+              target[i]->begin());
   }
   const double t0 = to.t[0];
   for (double& t : to.t) t -= t0;

@@ -437,11 +437,7 @@ struct PreviewPlanner::Impl {
 };
 
 void PreviewManoeuvre::resize(std::size_t nodes) {
-  for (auto* series :
-       {&s, &t, &u, &a_x, &j_x, &omega_psi, &a_psi, &j_psi, &phi, &omega_phi, &n, &alpha, &kappa,
-        &b_left, &b_right, &envelope_excess, &adherence_excess, &lane_excess}) {
-    series->assign(nodes, 0.0);
-  }
+  for (std::vector<double>* values : series()) values->assign(nodes, 0.0);
 }
 
 double envelope_use(const RiderProfile& rider, double a_x, double a_y) {

@@ -2,6 +2,8 @@
 // bus's: SI units, ISO 8855 (z up), so in a left curve kappa > 0, yaw rate > 0 and roll < 0.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -77,6 +79,37 @@ struct PreviewManoeuvre {
 
   std::size_t size() const { return s.size(); }
   void resize(std::size_t nodes);
+  // Every per-node series above, in their order: for code that treats them all alike.
+  static constexpr std::size_t kSeries = 18;
+  std::array<std::vector<double>*, kSeries> series() {
+    return all_series<std::vector<double>>(*this);
+  }
+  std::array<const std::vector<double>*, kSeries> series() const {
+    return all_series<const std::vector<double>>(*this);
+  }
+
+ private:
+  template <class Vector, class Self>
+  static std::array<Vector*, kSeries> all_series(Self& m) {
+    return {&m.s,
+            &m.t,
+            &m.u,
+            &m.a_x,
+            &m.j_x,
+            &m.omega_psi,
+            &m.a_psi,
+            &m.j_psi,
+            &m.phi,
+            &m.omega_phi,
+            &m.n,
+            &m.alpha,
+            &m.kappa,
+            &m.b_left,
+            &m.b_right,
+            &m.envelope_excess,
+            &m.adherence_excess,
+            &m.lane_excess};
+  }
 };
 
 }  // namespace aras::cw
