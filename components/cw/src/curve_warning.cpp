@@ -48,6 +48,12 @@ double braking_needed(const PreviewManoeuvre& plan, double speed, double lookahe
   return most;
 }
 
+// Why a failed plan is no plan, with the solver's word when it gave one.
+std::string no_plan_reason(const PreviewManoeuvre& plan) {
+  return std::string("no valid preview manoeuvre") +
+         (*plan.failure != '\0' ? std::string(": ") + plan.failure : "");
+}
+
 std::string format(const char* pattern, double a, double b = 0.0) {
   char text[160];
   std::snprintf(text, sizeof text, pattern, a, b);
@@ -97,8 +103,7 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
   WarningDecision d;
   if (plan.status == PlanStatus::kFailed || plan.size() < 2) {
     d.level = WarningLevel::kUnavailable;
-    d.reason = std::string("no valid preview manoeuvre") +
-               (*plan.failure != '\0' ? std::string(": ") + plan.failure : "");
+    d.reason = no_plan_reason(plan);
     return d;
   }
   d.initial_jerk = initial_jerk(plan, options_.jerk_window);
@@ -187,10 +192,9 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
         filter_.level() == WarningLevel::kCautionary || filter_.level() == WarningLevel::kImminent;
     if (filter_.fail(now) || since_good >= options_.unavailable_after || !warning_held) {
       // Nothing to hold: a NONE that means "no plan" would be silently wrong.
-      const WarningDecision judged = judge(plan, speed, road, WarningLevel::kNone);
       return unavailable(warning_held ? format("no valid preview manoeuvre for %.1f s",
                                                std::max(filter_.failing_for(now), since_good))
-                                      : judged.reason);
+                                      : no_plan_reason(plan));
     }
     decision_.reason = std::string(to_string(decision_.level)) + " held: the preview failed (" +
                        plan.failure + ")";
