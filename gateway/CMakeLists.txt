@@ -1,7 +1,7 @@
 # Core: DBC parser, bit-exact signal codec, E2E protection, candump format, CAN backends, the
 # mapping to bus fields by IDL name, the receive and transmit paths. No DDS.
 add_library(aras_gateway_core STATIC src/dbc.cpp src/signal_codec.cpp src/e2e.cpp src/candump.cpp
-                                     src/can_bus.cpp src/mapping.cpp src/frame_check.cpp
+                                     src/can_bus.cpp src/mapping.cpp src/frame_check.cpp src/message_encoder.cpp
                                      src/gateway.cpp)
 target_include_directories(aras_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aras_gateway_core PUBLIC aras_config Threads::Threads)

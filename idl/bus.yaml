@@ -125,6 +125,14 @@ topics:
     rate: 1
     rate_note: and on change
     qos: health
+  - topic: aras/sim/truth
+    constant: kSimTruth
+    type: SimTruth
+    idl: sim.idl
+    producer: simulator
+    rate: 100
+    qos: periodic
+    deadline: 0.025
   - topic: aras/clock
     constant: kClock
     type: Clock

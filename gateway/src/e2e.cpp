@@ -89,4 +89,9 @@ void E2eProtector::protect(const DbcMessage& message, const E2eSignals& signals,
   encode_raw(*signals.crc, e2e_crc(message.id, frame.data.data()), frame);
 }
 
+void E2eProtector::skip(const DbcMessage& message, int count) {
+  int& next = next_counter_[message.id];
+  next = ((next + count) % 16 + 16) % 16;
+}
+
 }  // namespace aras::gateway

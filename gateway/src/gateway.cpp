@@ -40,6 +40,7 @@ Gateway::Gateway(const Dbc& dbc, const GatewayMapping& mapping, CanBus& bus, std
       record_(record),
       options_(options),
       checker_(options.max_delta_counter),
+      encoder_(dbc),
       assembler_(mapping),
       ring_(std::max<std::size_t>(options.queue_capacity, 1)),
       dropped_(1.0),
@@ -115,8 +116,7 @@ bool Gateway::transmit(const TransmitMapping& mapping, const std::vector<double>
   CanFrame frame;
   std::string error;
   if (encode_transmit(mapping, values, frame, error)) {
-    if (const auto e2e = e2e_signals(*mapping.message))
-      protector_.protect(*mapping.message, *e2e, frame);
+    encoder_.protect(*mapping.message, frame);
     if (bus_.send(frame)) return true;
     error = mapping.message->name + ": " + bus_.last_error();
   }

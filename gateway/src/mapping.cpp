@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aras/gateway/message_encoder.hpp"
+
 namespace aras::gateway {
 
 using runtime::ConfigError;
@@ -295,10 +297,7 @@ std::vector<std::string> SensorAssembler::overdue(double now) const {
 
 bool encode_transmit(const TransmitMapping& mapping, const std::vector<double>& values,
                      CanFrame& frame, std::string& error) {
-  frame = CanFrame{};
-  frame.id = mapping.message->id;
-  frame.extended = mapping.message->extended;
-  frame.length = static_cast<std::uint8_t>(mapping.message->dlc);
+  frame = blank_frame(*mapping.message);
   for (std::size_t i = 0; i < mapping.signals.size(); ++i) {
     const TransmitRule& rule = mapping.signals[i];
     const runtime::FieldInfo& info = *rule.field.info;

@@ -106,6 +106,29 @@ TEST(GeoProjection, Town07OriginAndScale) {
   EXPECT_NEAR(projection.heading_from_course(0.0), 3.14159265358979 / 2, 1e-12) << "north is +y";
 }
 
+TEST(GeoProjection, GeodeticIsTheInverseOfTheMapProjection) {
+  Map map = load_opendrive(kRoads + "/carla_Town07.xodr");
+  map.header.offset_x = 120.0;  // an offset header moves and turns the map frame in the projection
+  map.header.offset_y = -40.0;
+  map.header.offset_hdg = 0.3;
+  const GeoProjection projection(map.header);
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {350.0, -120.0}, {-800.0, 2500.0}}) {
+    double latitude = 0.0, longitude = 0.0, back_x = 0.0, back_y = 0.0;
+    ASSERT_TRUE(projection.to_geodetic(x, y, latitude, longitude));
+    ASSERT_TRUE(projection.to_map(latitude, longitude, back_x, back_y));
+    EXPECT_NEAR(back_x, x, 1e-6);
+    EXPECT_NEAR(back_y, y, 1e-6);
+  }
+  for (const double heading : {-3.0, -0.5, 0.0, 1.0, 3.1}) {
+    const double course = projection.course_from_heading(heading);
+    EXPECT_GE(course, 0.0);
+    EXPECT_LT(course, 2.0 * 3.14159265358979);
+    EXPECT_NEAR(
+        std::remainder(projection.heading_from_course(course) - heading, 2.0 * 3.14159265358979),
+        0.0, 1e-12);
+  }
+}
+
 TEST(GeoProjection, NoGeoReferenceIsAClearError) {
   const Map map = load_opendrive(kRoads + "/esmini_curves.xodr");
   try {

@@ -44,6 +44,23 @@ bool GeoProjection::to_map(double latitude_deg, double longitude_deg, double& x,
   return true;
 }
 
+bool GeoProjection::to_geodetic(double x, double y, double& latitude_deg,
+                                double& longitude_deg) const {
+  const double px = std::cos(offset_hdg_) * x - std::sin(offset_hdg_) * y + offset_x_;
+  const double py = std::sin(offset_hdg_) * x + std::cos(offset_hdg_) * y + offset_y_;
+  const PJ_COORD geodetic = proj_trans(transform_, PJ_INV, proj_coord(px, py, 0.0, 0.0));
+  if (!std::isfinite(geodetic.lp.lam) || !std::isfinite(geodetic.lp.phi)) return false;
+  longitude_deg = geodetic.lp.lam;  // normalized for visualization: degrees, lon first
+  latitude_deg = geodetic.lp.phi;
+  return true;
+}
+
+double GeoProjection::course_from_heading(double heading) const {
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  const double course = std::fmod(0.5 * 3.14159265358979323846 - heading - offset_hdg_, two_pi);
+  return course < 0.0 ? course + two_pi : course;
+}
+
 double GeoProjection::heading_from_course(double course) const {
   return 0.5 * 3.14159265358979323846 - course - offset_hdg_;
 }

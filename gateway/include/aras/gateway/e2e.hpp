@@ -53,6 +53,8 @@ class E2eChecker {
 class E2eProtector {
  public:
   void protect(const DbcMessage& message, const E2eSignals& signals, CanFrame& frame);
+  // Advances the message's counter by `count` without sending (fault injection: a counter jump).
+  void skip(const DbcMessage& message, int count);
 
  private:
   std::map<std::uint32_t, int> next_counter_;

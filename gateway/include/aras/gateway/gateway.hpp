@@ -17,6 +17,7 @@
 #include "aras/gateway/dbc.hpp"
 #include "aras/gateway/e2e.hpp"
 #include "aras/gateway/mapping.hpp"
+#include "aras/gateway/message_encoder.hpp"
 
 namespace aras::gateway {
 
@@ -94,7 +95,7 @@ class Gateway {
   std::vector<DecodedSignal> decoded_;
   std::vector<const TopicSample*> completed_;
 
-  E2eProtector protector_;  // node thread only
+  MessageEncoder encoder_;  // node thread only
 
   mutable std::mutex mutex_;  // guards what both threads touch:
   SensorAssembler assembler_;

@@ -23,9 +23,13 @@ class GeoProjection {
 
   // [deg] -> map frame [m]; false if PROJ cannot transform the point.
   bool to_map(double latitude_deg, double longitude_deg, double& x, double& y) const;
+  // The inverse: map frame [m] -> [deg] (the ride simulator's emulated receiver).
+  bool to_geodetic(double x, double y, double& latitude_deg, double& longitude_deg) const;
   // Course over ground (clockwise from true north) [rad] -> map heading (counter-clockwise from
   // map x) [rad], neglecting the grid convergence of the projection near its origin.
   double heading_from_course(double course) const;
+  // Its inverse, in [0, 2 pi) [rad].
+  double course_from_heading(double heading) const;
 
   const std::string& definition() const { return definition_; }
 

@@ -1,0 +1,226 @@
+// aras-ridesim: the ride simulator. A motorcycle and its rider on an OpenDRIVE road, the sensors'
+// frames on CAN, the truth on aras/sim/truth, and the simulated clock of the run.
+//   aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]
+//                [--real-time-factor F] [--participants NAME,...] [--config FILE]
+// The simulation is the core (aras/ridesim/simulation.hpp); this file owns the clock, moves
+// frames between the core and the CAN backend (or a candump file), converts the truth into its
+// IDL type, and prints a status line per simulated second and a summary at the end.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aras/bus/topics.hpp"
+#include "aras/gateway/can_bus.hpp"
+#include "aras/gateway/candump.hpp"
+#include "aras/msg/simPubSubTypes.h"
+#include "aras/ridesim/scenario.hpp"
+#include "aras/ridesim/simulation.hpp"
+#include "aras/runtime/cli.hpp"
+#include "aras/runtime/json.hpp"
+#include "aras/runtime/node.hpp"
+#include "aras/runtime/paths.hpp"
+
+namespace {
+
+using namespace aras::ridesim;
+using aras::runtime::ConfigError;
+using aras::runtime::ConfigNode;
+
+constexpr const char* kUsage =
+    "usage: aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]\n"
+    "                    [--real-time-factor F] [--participants NAME,...] [--config FILE]\n"
+    "URL: udp-multicast://GROUP:PORT (default: the scenario's can) | socketcan:IFNAME |\n"
+    "     candump:FILE (write a candump log with simulated-time stamps, send nothing)";
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kClockStep = 0.01;  // one aras/clock step, one truth sample [s]
+
+struct Arguments {
+  std::string scenario;
+  std::string clock = "real";
+  std::string can;
+  double duration = 0.0;
+  double real_time_factor = -1.0;  // < 0: the clock mode's default
+  std::vector<std::string> participants;
+  std::string config_file;
+};
+
+aras::msg::RiderIntent to_idl(RiderIntent intent) {
+  switch (intent) {
+    case RiderIntent::kCruising:
+      return aras::msg::RIDER_CRUISING;
+    case RiderIntent::kBrakingForCurve:
+      return aras::msg::RIDER_BRAKING_FOR_CURVE;
+    case RiderIntent::kReactingToHmi:
+      return aras::msg::RIDER_REACTING_TO_HMI;
+  }
+  return aras::msg::RIDER_CRUISING;
+}
+
+void to_idl(const Truth& t, aras::msg::SimTruth& out) {
+  out.x(t.x);
+  out.y(t.y);
+  out.yaw(t.yaw);
+  out.speed(t.speed);
+  out.accel_x(t.accel_x);
+  out.yaw_rate(t.yaw_rate);
+  out.yaw_accel(t.yaw_accel);
+  out.roll(t.roll);
+  out.roll_rate(t.roll_rate);
+  out.road_id(t.road_id);
+  out.lane(t.lane);
+  out.s(t.s);
+  out.n(t.n);
+  out.alpha(t.alpha);
+  out.distance(t.distance);
+  out.curvature(t.curvature);
+  out.curve_margin(t.curve_margin);
+  out.throttle(t.throttle);
+  out.front_brake_pressure(t.front_brake_pressure);
+  out.rear_brake_pressure(t.rear_brake_pressure);
+  out.steer(t.steer);
+  out.intent(to_idl(t.intent));
+  out.hmi_warning(t.hmi_warning);
+  out.lead_present(t.lead_present);
+  out.lead_range(t.lead_range);
+  out.lead_speed(t.lead_speed);
+}
+
+void print_status(const Truth& t) {
+  std::printf(
+      "t %6.1f s  d %7.1f m  %5.1f m/s  roll %+6.1f deg  n %+5.2f m  throttle %3.0f %%  "
+      "brake %5.1f bar  %s%s\n",
+      t.time, t.distance, t.speed, t.roll * 180.0 / kPi, t.n, t.throttle * 100.0,
+      t.front_brake_pressure / 1e5, to_string(t.intent), t.hmi_warning ? "  [HMI]" : "");
+  std::fflush(stdout);
+}
+
+void print_summary(const Simulation& sim, double wall_seconds) {
+  const RideSummary& s = sim.summary();
+  aras::runtime::Json j;
+  j["event"] = "summary";
+  j["scenario"] = sim.scenario().name;
+  j["ended"] = s.ended.empty() ? "stopped before its end" : s.ended;
+  j["time"] = s.time;
+  j["distance"] = s.distance;
+  j["max_speed"] = s.max_speed;
+  j["max_lean_deg"] = s.max_lean * 180.0 / kPi;
+  j["min_curve_margin"] = s.min_curve_margin;
+  j["max_offset"] = s.max_offset;
+  j["frames"] = s.frames;
+  j["warnings_seen"] = s.warnings_seen;
+  j["wall_time"] = wall_seconds;
+  std::printf("%s\n", aras::runtime::dump_json(j).c_str());
+  std::fflush(stdout);
+}
+
+std::string resolve(const std::string& base_file, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  return base_file.substr(0, base_file.find_last_of('/') + 1) + path;
+}
+
+int run(const Arguments& args) {
+  const ConfigNode config = ConfigNode::load_file(args.config_file);
+  const std::string dbc_file = resolve(args.config_file, config.text("dbc"));
+  const std::string plant_file = resolve(args.config_file, config.text("plant"));
+  const aras::runtime::NodeOptions node_options =
+      aras::runtime::load_node_options(config, "ridesim");
+  config.finish();
+
+  const aras::gateway::Dbc dbc = aras::gateway::load_dbc(dbc_file);
+  const Scenario scenario = load_scenario(args.scenario, dbc, plant_file);
+  Simulation sim(scenario, dbc);
+
+  const std::string url = args.can.empty() ? scenario.can : args.can;
+  std::ofstream candump;
+  std::unique_ptr<aras::gateway::CanBus> bus;
+  if (url.rfind("candump:", 0) == 0) {
+    candump.open(url.substr(8));
+    if (!candump) throw ConfigError(url + ": cannot write the candump log");
+  } else {
+    aras::gateway::CanBusOptions bus_options;
+    if (const auto* hmi = dbc.message("HMI_Command")) bus_options.receive_ids = {hmi->id};
+    bus = aras::gateway::open_can_bus(url, bus_options);
+  }
+
+  aras::runtime::ClockOwnerOptions owner;
+  owner.step = kClockStep;
+  owner.duration = args.duration;
+  owner.lockstep = args.clock == "lockstep";
+  owner.real_time_factor = args.real_time_factor >= 0.0 ? args.real_time_factor
+                           : args.clock == "real"       ? 1.0
+                           : args.clock == "fast"       ? 10.0
+                                                        : 0.0;
+  owner.participants = args.participants;
+  aras::runtime::Node node(node_options, owner);
+  auto& truth_writer = node.advertise(aras::bus::kSimTruth);
+  aras::msg::SimTruth truth;
+  std::vector<aras::gateway::CanFrame> frames;
+  std::uint64_t failed_sends = 0;
+  double next_status = 0.0;
+  const std::uint64_t wall_start = aras::runtime::monotonic_ns();
+
+  node.every(kClockStep, [&] {
+    if (bus) {
+      aras::gateway::CanFrame received;
+      while (bus->receive(received, 0)) sim.receive(received);
+    }
+    frames.clear();
+    sim.advance_to(node.now(), frames);
+    for (const auto& frame : frames) {
+      if (candump.is_open()) {
+        candump << aras::gateway::format_candump_line(frame) << '\n';
+      } else if (!bus->send(frame)) {
+        ++failed_sends;
+        node.count_drop();
+      }
+    }
+    to_idl(sim.truth(), truth);
+    truth_writer.publish(truth);
+    if (sim.truth().time + 1e-9 >= next_status) {
+      print_status(sim.truth());
+      next_status += 1.0;
+    }
+    if (failed_sends > 0) {
+      node.set_health(
+          aras::runtime::HealthState::kDegraded,
+          "CAN: " + std::to_string(failed_sends) + " frames not sent: " + bus->last_error());
+    }
+    if (sim.ended()) node.request_stop();
+  });
+  const int code = node.spin();
+  print_summary(sim, aras::runtime::ns_to_s(
+                         static_cast<std::int64_t>(aras::runtime::monotonic_ns() - wall_start)));
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using aras::runtime::number_in;
+  Arguments args;
+  const auto app = aras::runtime::make_cli("aras-ridesim", kUsage);
+  app->add_option("--scenario", args.scenario, "the ride (config/scenarios/*.yaml)")
+      ->type_name("FILE")
+      ->required();
+  app->add_option("--clock", args.clock, "real (default), fast or lockstep")
+      ->type_name("MODE")
+      ->check(CLI::IsMember({"real", "fast", "lockstep"}));
+  app->add_option("--can", args.can, "CAN bus (default: the scenario's can)")->type_name("URL");
+  app->add_option("--duration", args.duration, "simulated time to run at most, 0 = the ride [s]")
+      ->type_name("S")
+      ->check(number_in(0.0, 1e6));
+  app->add_option("--real-time-factor", args.real_time_factor,
+                  "simulated over wall time (real 1, fast 10, lockstep 0 = as fast as possible)")
+      ->type_name("F")
+      ->check(number_in(0.0, 1000.0));
+  app->add_option("--participants", args.participants,
+                  "lockstep: the components to wait for before the first step")
+      ->type_name("NAME,...")
+      ->delimiter(',');
+  aras::runtime::add_config_option(*app, args.config_file, "ridesim/ridesim.yaml");
+  return aras::runtime::run_cli(*app, argc, argv, [&] { return run(args); });
+}

@@ -1,0 +1,85 @@
+#include "aras/ridesim/scenario.hpp"
+
+#include <filesystem>
+
+namespace aras::ridesim {
+
+namespace {
+
+std::string resolve(const std::string& base_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace
+
+PlantParameters load_plant_file(const std::string& path) {
+  const runtime::ConfigNode plant_file = runtime::ConfigNode::load_file(path);
+  const std::string vehicle_path = resolve(path, plant_file.text("vehicle_file"));
+  const runtime::ConfigNode vehicle_file = runtime::ConfigNode::load_file(vehicle_path);
+  // Only the vehicle section of the planner's file is the simulator's business.
+  for (const std::string& key : vehicle_file.keys())
+    if (key != "vehicle") vehicle_file.skip(key);
+  const PlantParameters p = load_plant(plant_file.child("plant"), vehicle_file.child("vehicle"));
+  vehicle_file.finish();
+  plant_file.finish();
+  return p;
+}
+
+Scenario load_scenario(const std::string& path, const gateway::Dbc& dbc,
+                       const std::string& plant_file) {
+  const runtime::ConfigNode config = runtime::ConfigNode::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name = std::filesystem::path(path).stem().string();
+  s.road_file = resolve(path, config.text("road"));
+  const runtime::ConfigNode start = config.child("start");
+  s.start_road = start.text("road");
+  s.start_lane = static_cast<int>(start.integer_or("lane", 0, -100, 100));
+  s.start_s = start.number_or("s", 0.0, 0.0, 1e6);
+  s.start_speed = start.number("speed", 0.0, 80.0);
+  s.friction = config.number_or("friction", s.friction, 0.1, 1.5);
+  s.seed = static_cast<std::uint64_t>(config.integer_or("seed", 1, 0, 1LL << 62));
+  s.can = config.text_or("can", "udp-multicast://");
+
+  if (config.is_map("rider")) {
+    const runtime::ConfigNode rider = config.child("rider");
+    s.rider_file = resolve(path, rider.text("file"));
+    const runtime::ConfigNode file = runtime::ConfigNode::load_file(s.rider_file);
+    s.rider = load_rider(file, &rider, s.start_speed);
+    file.finish();
+  } else {
+    s.rider_file = resolve(path, config.text("rider"));
+    const runtime::ConfigNode file = runtime::ConfigNode::load_file(s.rider_file);
+    s.rider = load_rider(file, nullptr, s.start_speed);
+    file.finish();
+  }
+  if (config.has("hmi")) s.rider.hmi = config.flag_or("hmi", true);
+
+  s.plant = load_plant_file(config.has("plant") ? resolve(path, config.text("plant")) : plant_file);
+  if (config.has("sensors")) {
+    const runtime::ConfigNode sensors = config.child("sensors");
+    s.sensors = load_sensor_options(&sensors);
+  }
+  if (config.has("faults")) s.faults = load_faults(config.child("faults"), dbc);
+  if (config.has("lead")) {
+    const runtime::ConfigNode lead = config.child("lead");
+    s.lead.present = true;
+    s.lead.gap = lead.number("gap", 1.0, 1000.0);
+    s.lead.speed = lead.number("speed", 0.0, 80.0);
+    s.lead.brake_at = lead.number_or("brake_at", s.lead.brake_at, 0.0, 1e9);
+    s.lead.braking = lead.number_or("braking", s.lead.braking, 0.1, 12.0);
+    s.lead.brake_to = lead.number_or("brake_to", s.lead.brake_to, 0.0, 80.0);
+  }
+  if (config.has("end")) {
+    const runtime::ConfigNode end = config.child("end");
+    s.end.distance = end.number_or("distance", 0.0, 0.0, 1e6);
+    s.end.time = end.number_or("time", 0.0, 0.0, 1e6);
+    s.end.end_of_road = end.flag_or("end_of_road", true);
+  }
+  config.finish();
+  return s;
+}
+
+}  // namespace aras::ridesim

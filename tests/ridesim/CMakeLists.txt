@@ -1,0 +1,4 @@
+add_executable(ridesim_unit_tests plant_test.cpp)
+target_link_libraries(ridesim_unit_tests PRIVATE aras_ridesim_core GTest::gtest_main)
+target_link_libraries(ridesim_unit_tests PRIVATE aras_warnings)
+gtest_discover_tests(ridesim_unit_tests PROPERTIES TIMEOUT 120)
