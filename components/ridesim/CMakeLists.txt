@@ -2,7 +2,7 @@
 # CAN, scenarios and the simulation loop. No DDS.
 add_library(aras_ridesim_core STATIC src/tyre.cpp src/plant.cpp src/route.cpp src/rider.cpp
                                      src/steering.cpp src/sensors.cpp src/scenario.cpp
-                                     src/simulation.cpp)
+                                     src/simulation.cpp src/truth.cpp)
 target_include_directories(aras_ridesim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aras_ridesim_core PUBLIC aras_config aras_vehicle aras_road_core
                                                aras_gateway_core Eigen3::Eigen)

@@ -113,8 +113,8 @@ TEST(Plant, BrakingHardInALeanSaturatesTheFrictionEllipse) {
   const Plant plant(PlantParameters{}, mu);
   const Steering steering(plant, SteeringOptions{});
   const double speed = 20.0, kappa = 6.0 / (speed * speed);  // 6 m/s^2 of the 7.8 available
-  const Steering::Vector turn = steering.steady_turn(steering.cruising(speed), kappa);
-  PlantState state = steering.cruising(speed);
+  const Steering::Vector turn = steering.steady_turn(plant.upright(0.0, 0.0, 0.0, speed), kappa);
+  PlantState state = plant.upright(0.0, 0.0, 0.0, speed);
   state.x[kLateralSpeed] = turn[0];
   state.x[kYawRate] = turn[1];
   state.x[kRoll] = turn[2];

@@ -1,7 +1,7 @@
 // aras-ridesim: the ride simulator. A motorcycle and its rider on an OpenDRIVE road, the sensors'
 // frames on CAN, the truth on aras/sim/truth, and the simulated clock of the run.
 //   aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]
-//                [--real-time-factor F] [--participants NAME,...] [--config FILE]
+//                [--real-time-factor F] [--participants NAME,...] [--truth FILE] [--config FILE]
 // The simulation is the core (aras/ridesim/simulation.hpp); this file owns the clock, moves
 // frames between the core and the CAN backend (or a candump file), converts the truth into its
 // IDL type, and prints a status line per simulated second and a summary at the end.
@@ -31,7 +31,8 @@ using aras::runtime::ConfigNode;
 
 constexpr const char* kUsage =
     "usage: aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]\n"
-    "                    [--real-time-factor F] [--participants NAME,...] [--config FILE]\n"
+    "                    [--real-time-factor F] [--participants NAME,...] [--truth FILE]\n"
+    "                    [--config FILE]\n"
     "URL: udp-multicast://GROUP:PORT (default: the scenario's can) | socketcan:IFNAME |\n"
     "     candump:FILE (write a candump log with simulated-time stamps, send nothing)";
 
@@ -45,6 +46,7 @@ struct Arguments {
   double duration = 0.0;
   double real_time_factor = -1.0;  // < 0: the clock mode's default
   std::vector<std::string> participants;
+  std::string truth_file;
   std::string config_file;
 };
 
@@ -146,6 +148,14 @@ int run(const Arguments& args) {
     bus = aras::gateway::open_can_bus(url, bus_options);
   }
 
+  std::ofstream truth_csv;
+  if (!args.truth_file.empty()) {
+    truth_csv.open(args.truth_file);
+    if (!truth_csv) throw ConfigError(args.truth_file + ": cannot write the truth");
+    write_truth_header(truth_csv);
+    write_truth_row(truth_csv, sim.truth());
+  }
+
   aras::runtime::ClockOwnerOptions owner;
   owner.step = kClockStep;
   owner.duration = args.duration;
@@ -180,6 +190,7 @@ int run(const Arguments& args) {
     }
     to_idl(sim.truth(), truth);
     truth_writer.publish(truth);
+    if (truth_csv.is_open()) write_truth_row(truth_csv, sim.truth());
     if (sim.truth().time + 1e-9 >= next_status) {
       print_status(sim.truth());
       next_status += 1.0;
@@ -221,6 +232,8 @@ int main(int argc, char** argv) {
                   "lockstep: the components to wait for before the first step")
       ->type_name("NAME,...")
       ->delimiter(',');
+  app->add_option("--truth", args.truth_file, "also write the truth of every step to FILE (CSV)")
+      ->type_name("FILE");
   aras::runtime::add_config_option(*app, args.config_file, "ridesim/ridesim.yaml");
   return aras::runtime::run_cli(*app, argc, argv, [&] { return run(args); });
 }

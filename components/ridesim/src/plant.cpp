@@ -239,6 +239,12 @@ PlantState Plant::upright(double x, double y, double yaw, double speed) const {
       break;
     }
   }
+  // The engine holds the speed against drag and rolling resistance.
+  const double resistance =
+      0.5 * p_.air_density * p_.drag_area * speed * speed +
+      p_.rolling_resistance * p_.vehicle.m * p_.vehicle.g * std::min(1.0, speed / 0.5);
+  const double ratio = p_.gear_ratios[static_cast<std::size_t>(state.gear - 1)];
+  state.x[kEngineTorque] = resistance * p_.vehicle.R / (ratio * p_.driveline_efficiency);
   return state;
 }
 

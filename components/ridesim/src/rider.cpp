@@ -77,7 +77,7 @@ RiderOptions load_rider(const runtime::ConfigNode& file, const runtime::ConfigNo
 Rider::Rider(const RiderOptions& options, const Plant& plant, const Route& route)
     : options_(options), plant_(plant), route_(route), steering_(plant, options.steering) {}
 
-void Rider::update_profile(double from) {
+void Rider::update_profile(double from, double speed) {
   // Backward over the road ahead: each point's speed is what the curve there allows and what
   // braking within the envelope (less of it where the curve already uses the tyre sideways)
   // leaves from the point after it.
@@ -97,6 +97,15 @@ void Rider::update_profile(double from) {
       limit = std::min(limit, std::sqrt(next * next + 2.0 * braking * kProfileSpacing));
     }
     profile_[i] = limit;
+  }
+  // Forward from the speed ridden now: no more acceleration than the envelope leaves.
+  profile_[0] = std::min(profile_[0], speed);
+  for (std::size_t i = 0; i + 1 < count; ++i) {
+    const road::AheadSample sample = route_.at(from + static_cast<double>(i) * kProfileSpacing);
+    const double v = profile_[i];
+    const double used = std::min(1.0, v * v * std::abs(sample.kappa) / options_.lateral_accel);
+    const double accel = options_.accel * std::max(0.3, std::sqrt(1.0 - used * used));
+    profile_[i + 1] = std::min(profile_[i + 1], std::sqrt(v * v + 2.0 * accel * kProfileSpacing));
   }
 }
 
@@ -156,7 +165,7 @@ RiderControls Rider::control(double time, const PlantState& state, const RoutePo
   if (profiled) {
     // Aim a little ahead so that the brakes' lag does not put the rider behind the profile.
     const double lead = u * 0.3;
-    update_profile(position.distance);
+    update_profile(position.distance, std::max(u, 1.0));
     wanted = profile_at(lead);
     const double later = profile_at(lead + std::max(u, 1.0) * 0.2);
     feedforward = (later * later - wanted * wanted) / (2.0 * std::max(u, 1.0) * 0.2);
@@ -180,7 +189,7 @@ RiderControls Rider::control(double time, const PlantState& state, const RoutePo
     speed_integral_ = std::clamp(speed_integral_ + (wanted - u) * dt, -2.0, 2.0);
     accel += 0.3 * speed_integral_;
   }
-  accel = std::clamp(accel, -options_.max_braking, options_.accel * 2.0);
+  accel = std::clamp(accel, -options_.max_braking, options_.accel);
   speed_to_controls(state, accel, controls);
   return controls;
 }

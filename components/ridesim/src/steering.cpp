@@ -13,6 +13,7 @@ enum : int { kV = 0, kR, kPhi, kPhiDot, kDelta, kN, kAlpha, kOffsetIntegral };
 // linearisation of one band holds over it.
 constexpr double kSpeedBand = 0.5;          // [m/s]
 constexpr double kCurvatureBand = 0.001;    // [1/m]
+constexpr double kAccelBand = 1.0;          // longitudinal force over mass [m/s^2]
 constexpr double kMaxOffsetIntegral = 2.0;  // anti-windup of the offset's integral [m s]
 
 using Matrix = Eigen::Matrix<double, Steering::kStates, Steering::kStates>;
@@ -49,17 +50,6 @@ Steering::Vector lateral_dynamics(const Plant& plant, const PlantState& base, do
 Steering::Steering(const Plant& plant, const SteeringOptions& options)
     : plant_(plant), options_(options) {}
 
-PlantState Steering::cruising(double speed) const {
-  // Engine torque that holds the speed against drag and rolling resistance.
-  PlantState state = plant_.upright(0.0, 0.0, 0.0, speed);
-  const PlantParameters& p = plant_.parameters();
-  const double resistance = 0.5 * p.air_density * p.drag_area * speed * speed +
-                            p.rolling_resistance * p.vehicle.m * p.vehicle.g;
-  const double ratio = p.gear_ratios[static_cast<std::size_t>(state.gear - 1)];
-  state.x[kEngineTorque] = resistance * p.vehicle.R / (ratio * p.driveline_efficiency);
-  return state;
-}
-
 Steering::Vector Steering::steady_turn(const PlantState& base, double curvature,
                                        const Vector* guess) const {
   const double speed = base.x[kSpeed];
@@ -95,9 +85,8 @@ Steering::Vector Steering::steady_turn(const PlantState& base, double curvature,
   return z;
 }
 
-Steering::Band Steering::solve(double speed, double curvature) const {
+Steering::Band Steering::solve(const PlantState& base, double curvature) const {
   Band band;
-  const PlantState base = cruising(speed);
   band.steady = steady_turn(base, curvature);
   const Vector& z0 = band.steady;
   const double u0 = z0[kDelta];
@@ -149,24 +138,31 @@ Steering::Band Steering::solve(double speed, double curvature) const {
   return band;
 }
 
-const Steering::Band& Steering::band(double speed, double curvature) {
-  const int speed_key = static_cast<int>(std::lround(speed / kSpeedBand));
-  const int curvature_key = static_cast<int>(std::lround(curvature / kCurvatureBand));
-  const auto found = bands_.find({speed_key, curvature_key});
+const Steering::Band& Steering::band(const PlantState& state, double curvature) {
+  // Braking or driving moves load between the wheels and so the steering's authority: a band
+  // per longitudinal force too, linearised about the first state met in it.
+  const PlantParameters& p = plant_.parameters();
+  const double ratio =
+      state.gear > 0 ? p.gear_ratios[static_cast<std::size_t>(state.gear - 1)] : 0.0;
+  const double longitudinal =
+      state.x[kEngineTorque] * ratio * p.driveline_efficiency / p.vehicle.R -
+      p.front_brake_gain * state.x[kFrontPressure] - p.rear_brake_gain * state.x[kRearPressure];
+  const BandKey key{static_cast<int>(std::lround(state.x[kSpeed] / kSpeedBand)),
+                    static_cast<int>(std::lround(curvature / kCurvatureBand)),
+                    static_cast<int>(std::lround(longitudinal / (p.vehicle.m * kAccelBand)))};
+  const auto found = bands_.find(key);
   if (found != bands_.end()) return found->second;
-  return bands_
-      .emplace(std::make_pair(speed_key, curvature_key),
-               solve(speed_key * kSpeedBand, curvature_key * kCurvatureBand))
-      .first->second;
+  PlantState base = state;
+  base.x[kSpeed] = std::get<0>(key) * kSpeedBand;
+  return bands_.emplace(key, solve(base, std::get<1>(key) * kCurvatureBand)).first->second;
 }
 
 double Steering::steer(const PlantState& state, double n, double alpha, double curvature) {
-  const double speed = std::max(state.x[kSpeed], 3.0);
-  const Band& b = band(speed, curvature);
-  // The gain of the band, about the steady turn of this very speed and curvature: the band's
-  // own turn would be off by up to half a band, a lean error the offset would have to absorb.
   PlantState base = state;
-  base.x[kSpeed] = speed;
+  base.x[kSpeed] = std::max(state.x[kSpeed], 3.0);
+  const Band& b = band(base, curvature);
+  // The gain of the band, about the steady turn of this very state and curvature: the band's
+  // own turn would be off by up to half a band, a lean error the offset would have to absorb.
   const Vector steady = steady_turn(base, curvature, &b.steady);
   Vector z;
   z[kV] = state.x[kLateralSpeed];

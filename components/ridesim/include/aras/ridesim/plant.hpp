@@ -107,7 +107,8 @@ class Plant {
   // One RK4 step of `dt` seconds, then the gear the rider selects for the new engine speed.
   void step(PlantState& state, const RiderControls& controls, double dt) const;
 
-  // A state riding straight at `speed` along heading `yaw` from (x, y), in a suitable gear.
+  // A state riding straight at `speed` along heading `yaw` from (x, y), in the gear a cruising
+  // rider would choose, the engine holding the speed.
   PlantState upright(double x, double y, double yaw, double speed) const;
   // The gear a rider would be in at `speed` [-].
   int gear_for(double speed, int current) const;

@@ -72,8 +72,8 @@ class Rider {
 
  private:
   // The comfortable and late-braking riders' speed profile over the road ahead of `from` [m],
-  // and its speed `ahead` metres on [m/s].
-  void update_profile(double from);
+  // riding at `speed` [m/s] now, and its speed `ahead` metres on [m/s].
+  void update_profile(double from, double speed);
   double profile_at(double ahead) const;
   void speed_to_controls(const PlantState& state, double accel, RiderControls& controls) const;
 

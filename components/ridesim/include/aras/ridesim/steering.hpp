@@ -3,14 +3,14 @@
 // its lean answers the steer the wrong way first (countersteering), so hand-tuned loops that work
 // at one speed fail at another. The rider is therefore an optimal regulator, as preview-rider
 // models in the motorcycle literature are: the plant is linearised about the steady turn it
-// should ride (speed, the lane's curvature ahead), a discrete LQR gain is solved for it and kept
-// per speed and curvature band, and the steer is the steady turn's plus the gain times the
-// deviation of [v, r, phi, phi', delta, n, alpha, integral of n] from that turn.
+// should ride (speed, the lane's curvature ahead, braking or driving), a discrete LQR gain is
+// solved for it and kept per band of the three, and the steer is the steady turn's plus the gain
+// times the deviation of [v, r, phi, phi', delta, n, alpha, integral of n] from that turn.
 #pragma once
 
 #include <Eigen/Dense>
 #include <map>
-#include <utility>
+#include <tuple>
 
 #include "aras/ridesim/plant.hpp"
 
@@ -41,20 +41,20 @@ class Steering {
   // `base`: lateral states and steer (n = 0), by Newton from `guess` (a nearby turn) or from the
   // ideal lean.
   Vector steady_turn(const PlantState& base, double curvature, const Vector* guess = nullptr) const;
-  // Riding straight at `speed` with the engine holding it.
-  PlantState cruising(double speed) const;
 
  private:
   struct Band {
     Vector steady;
     Gain gain;
   };
-  const Band& band(double speed, double curvature);
-  Band solve(double speed, double curvature) const;
+  // Speed, curvature and longitudinal force bands.
+  using BandKey = std::tuple<int, int, int>;
+  const Band& band(const PlantState& state, double curvature);
+  Band solve(const PlantState& base, double curvature) const;
 
   const Plant& plant_;
   SteeringOptions options_;
-  std::map<std::pair<int, int>, Band> bands_;
+  std::map<BandKey, Band> bands_;
   double offset_integral_ = 0.0;  // [m s]
 };
 

@@ -3,6 +3,7 @@
 // vehicle. The node publishes it on aras/sim/truth; the sensors emulate measurements of it.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "aras/ridesim/rider.hpp"
@@ -47,5 +48,10 @@ struct Truth {
   double lead_range = 0.0;            // along the lane, centre to centre [m]
   double lead_speed = 0.0;            // [m/s]
 };
+
+// The truth as CSV (aras-ridesim --truth): a header line naming the columns, then one line per
+// sample, SI units as above, booleans 0/1, the intent by name.
+void write_truth_header(std::ostream& out);
+void write_truth_row(std::ostream& out, const Truth& truth);
 
 }  // namespace aras::ridesim
