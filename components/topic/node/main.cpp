@@ -232,7 +232,13 @@ class TopicReader {
     if (topic_ == nullptr || subscriber_ == nullptr) {
       throw std::runtime_error("cannot create topic " + args.topic);
     }
-    reader_ = subscriber_->create_datareader_with_profile(topic_, args.topic, &listener_);
+    // The topic's own profile, but no deadline: writers on simulated time offer none (their
+    // deadlines would fire on the wall clock), and a reader requesting one would not match them.
+    dds::DataReaderQos qos;
+    if (subscriber_->get_datareader_qos_from_profile(args.topic, qos) == ReturnCode_t::RETCODE_OK) {
+      qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+      reader_ = subscriber_->create_datareader(topic_, qos, &listener_);
+    }
     if (reader_ == nullptr) {
       throw std::runtime_error("no usable data_reader profile '" + args.topic + "'");
     }

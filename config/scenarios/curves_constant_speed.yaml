@@ -1,0 +1,8 @@
+# A curvy real road (config/maps/curves.xodr: esmini's curves.xodr with a geoReference), 1.15 km
+# of S-bends down to a 98 m radius, with the constant speed rider from 25 m/s.
+road: ../maps/curves.xodr
+start: {road: "1", lane: -1, s: 0.0, speed: 25.0}
+rider: riders/constant_speed.yaml
+friction: 1.0
+seed: 11
+end: {end_of_road: true}
