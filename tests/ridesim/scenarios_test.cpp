@@ -1,0 +1,40 @@
+// Every shipped scenario (config/scenarios/*.yaml) loads and rides to its own end: no rider
+// falls or leaves the road. Without an HMI in the loop the reactive rider behind the braking
+// lead vehicle reaches it; the chain's tests give it its warning.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "aras/ridesim/simulation.hpp"
+#include "shipped_config.hpp"
+
+namespace aras::ridesim {
+namespace {
+
+TEST(Scenarios, EveryShippedRideLoadsAndRidesToItsEnd) {
+  int rides = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ARAS_SCENARIOS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario scenario =
+        load_scenario(entry.path().string(), gateway::testing_support::vehicle_dbc(),
+                      ARAS_RIDESIM_CONFIG_DIR "/plant.yaml");
+    Simulation sim(scenario, gateway::testing_support::vehicle_dbc());
+    std::vector<gateway::CanFrame> frames;
+    for (int step = 1; !sim.ended() && step < 100000; ++step) {
+      frames.clear();
+      sim.advance_to(step * 0.01, frames);
+    }
+    const std::string& ended = sim.summary().ended;
+    if (scenario.name == "lead_vehicle_braking") {
+      EXPECT_EQ(ended.rfind("collided with the lead vehicle", 0), 0u) << ended;
+    } else {
+      EXPECT_TRUE(ended.rfind("distance reached", 0) == 0 || ended.rfind("end of the road", 0) == 0)
+          << scenario.name << ": " << ended;
+    }
+    ++rides;
+  }
+  EXPECT_GE(rides, 8);
+}
+
+}  // namespace
+}  // namespace aras::ridesim
