@@ -26,20 +26,12 @@ import canmatrix.formats  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
-
-
-def crc8_sae_j1850(data):
-    crc = 0xFF
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
+from e2e import frame_crc  # noqa: E402
 
 
 def protect(frame_id, payload):
     """Sets byte 7 to the CRC over the id (low byte first) and bytes 0..6."""
-    payload[7] = crc8_sae_j1850([frame_id & 0xFF, frame_id >> 8] + list(payload[:7]))
+    payload[7] = frame_crc(frame_id, payload)
 
 
 def random_frames(db, rng, per_message):

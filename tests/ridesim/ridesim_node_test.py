@@ -26,6 +26,7 @@ import canmatrix.formats  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check, die_with_parent  # noqa: E402
+from e2e import frame_crc  # noqa: E402
 
 RIDESIM, GATEWAY, TOPIC, CONFIG = sys.argv[1:5]
 SCENARIOS = os.path.join(CONFIG, "scenarios")
@@ -84,15 +85,6 @@ def test_status_and_summary(result, log):
           % (len(status), summary["time"]))
 
 
-def crc8_sae_j1850(data):
-    crc = 0xFF
-    for byte in data:
-        crc ^= byte
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
-
-
 def test_canmatrix_decodes_the_truth(log, truth_csv):
     db = canmatrix.formats.loadp_flat(os.path.join(CONFIG, "can", "motorcycle.dbc"))
     truth = {}
@@ -107,7 +99,7 @@ def test_canmatrix_decodes_the_truth(log, truth_csv):
         fid, payload = int(ident, 16), bytes.fromhex(data)
         message = db.frame_by_id(canmatrix.ArbitrationId(fid))
         if any(signal.name.endswith("CRC") for signal in message.signals):
-            check(payload[7] == crc8_sae_j1850([fid & 0xFF, fid >> 8] + list(payload[:7])),
+            check(payload[7] == frame_crc(fid, payload),
                   "CRC of %s" % line.strip())
             counter = payload[6] & 0x0F
             if fid in counters:
