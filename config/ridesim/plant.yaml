@@ -13,7 +13,7 @@ plant:
     lateral_shape: 1.1          # magic formula C [-], 1..1.6
     lateral_curvature: 0.0      # magic formula E [-], -1..0.9
     slip_stiffness: 16.0        # longitudinal force per load per unit slip [-], 1..60
-    longitudinal_shape: 1.4     # magic formula C [-], 1..1.8
+    longitudinal_shape: 1.4     # magic formula C [-], 1.05..1.8
   rear_tyre:
     cornering_stiffness: 12.0
     camber_stiffness: 0.9

@@ -54,8 +54,23 @@ bool MessageEncoder::encode(const std::string& name,
   return true;
 }
 
+bool MessageEncoder::encode(const DbcMessage& message, const Values& values, CanFrame& frame,
+                            std::string& error) {
+  frame = blank_frame(message);
+  for (const auto& [signal, value] : values) {
+    if (!set_physical(*signal, value, frame, error)) {
+      error = message.name + "." + error;
+      return false;
+    }
+  }
+  protect(message, frame);
+  return true;
+}
+
 void MessageEncoder::protect(const DbcMessage& message, CanFrame& frame) {
-  if (const auto e2e = e2e_signals(message)) protector_.protect(message, *e2e, frame);
+  auto found = e2e_.find(&message);
+  if (found == e2e_.end()) found = e2e_.emplace(&message, e2e_signals(message)).first;
+  if (found->second) protector_.protect(message, *found->second, frame);
 }
 
 void MessageEncoder::skip_counter(const DbcMessage& message, int count) {

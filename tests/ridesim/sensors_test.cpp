@@ -193,3 +193,47 @@ TEST(Sensors, InjectedFaultsAreTheGatewaysDropReasons) {
 
 }  // namespace
 }  // namespace aras::ridesim
+
+namespace aras::ridesim {
+namespace {
+
+TEST(Sensors, RadarRangeRateIsZeroBehindALeadVehicleAtTheSameSpeedThroughACurve) {
+  const std::string road = test::write_straight_arc_road("radar", 100.0, 1.0 / 100.0, 400.0);
+  Scenario scenario = test::scenario_on(road, 20.0, 400.0);
+  scenario.sensors = noiseless();
+  scenario.lead.present = true;
+  scenario.lead.gap = 30.0;
+  scenario.lead.speed = 20.0;
+  int checked = 0;
+  ride(scenario, 20.0, [&](const CanFrame& frame, const Truth& t, const auto&) {
+    if (frame.id != vehicle_dbc().message("RADAR_Target")->id || t.distance < 180.0) return;
+    // Both in the arc: the chord between them stays; the target is off to the left.
+    EXPECT_EQ(physical(frame, "RADAR_Target", "RADAR_TargetValid"), 1.0);
+    EXPECT_NEAR(physical(frame, "RADAR_Target", "RADAR_RangeRate"), 0.0, 0.1);
+    EXPECT_NEAR(physical(frame, "RADAR_Target", "RADAR_Range"), 30.0, 0.5);
+    EXPECT_GT(physical(frame, "RADAR_Target", "RADAR_Azimuth"), 0.1);
+    ++checked;
+  });
+  EXPECT_GT(checked, 50);
+}
+
+TEST(Sensors, FaultsAMessageCannotHaveAreConfigErrors) {
+  const auto load = [](const std::string& yaml) {
+    return load_faults(runtime::ConfigNode::from_string(yaml, "faults.yaml"), vehicle_dbc());
+  };
+  EXPECT_THROW(load("f: {kind: bad_crc, message: GNSS_Position, at: 1}"), runtime::ConfigError)
+      << "GNSS frames carry no CRC";
+  EXPECT_THROW(load("f: {kind: stale, message: HMI_Command, at: 1}"), runtime::ConfigError)
+      << "not a sensor message";
+  EXPECT_THROW(load("f: {kind: out_of_range, message: IMU_Rates, signal: Nope, value: 1, at: 1}"),
+               runtime::ConfigError);
+  EXPECT_THROW(load("f: {kind: out_of_range, message: VIF_RiderInput, signal: VIF_Throttle, "
+                    "value: 500, at: 1}"),
+               runtime::ConfigError)
+      << "beyond the signal's 8 bits";
+  EXPECT_THROW(load("f: {kind: fault_bit, message: GNSS_Position, at: 1}"), runtime::ConfigError);
+  EXPECT_EQ(load("f: {kind: counter_jump, message: IMU_Rates, at: 1, jump: 4}").front().jump, 4);
+}
+
+}  // namespace
+}  // namespace aras::ridesim

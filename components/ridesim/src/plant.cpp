@@ -79,15 +79,12 @@ PlantOutputs Plant::evaluate(const PlantState& state, const RiderControls& contr
   // Camber = lean to the left = -phi; the front's camber ignores the steering geometry.
   out.front = combined_forces(p_.front_tyre, out.front_load, front_demand, front_slip, -phi, mu_);
   out.rear = combined_forces(p_.rear_tyre, out.rear_load, rear_demand, rear_slip, -phi, mu_);
-  out.abs_active = (front_brake > 0.0 && out.front.utilisation > 1.0) ||
-                   (rear_brake > 0.0 && out.rear.utilisation > 1.0);
-  if (out.abs_active) {
-    // ABS holds the wheel near its peak slip, a little below the ellipse.
-    if (out.front.utilisation > 1.0) {
-      out.front.longitudinal *= p_.abs_efficiency;
-    }
-    if (out.rear.utilisation > 1.0) out.rear.longitudinal *= p_.abs_efficiency;
-  }
+  // ABS holds a braked wheel past its ellipse near its peak slip, a little below the limit.
+  const bool front_abs = front_brake > 0.0 && out.front.utilisation > 1.0;
+  const bool rear_abs = rear_brake > 0.0 && out.rear.utilisation > 1.0;
+  if (front_abs) out.front.longitudinal *= p_.abs_efficiency;
+  if (rear_abs) out.rear.longitudinal *= p_.abs_efficiency;
+  out.abs_active = front_abs || rear_abs;
   out.curve_margin =
       1.0 - std::max(std::min(out.front.utilisation, 1.0), std::min(out.rear.utilisation, 1.0));
   out.front_wheel_speed = u * (1.0 + out.front.slip_ratio);
@@ -270,7 +267,8 @@ PlantParameters load_plant(const runtime::ConfigNode& plant, const runtime::Conf
     t.lateral_shape = node.number_or("lateral_shape", t.lateral_shape, 1.0, 1.6);
     t.lateral_curvature = node.number_or("lateral_curvature", t.lateral_curvature, -1.0, 0.9);
     t.slip_stiffness = node.number_or("slip_stiffness", t.slip_stiffness, 1.0, 60.0);
-    t.longitudinal_shape = node.number_or("longitudinal_shape", t.longitudinal_shape, 1.0, 1.8);
+    // Above 1: at C = 1 the formula's peak lies at infinite slip.
+    t.longitudinal_shape = node.number_or("longitudinal_shape", t.longitudinal_shape, 1.05, 1.8);
   };
   tyre("front_tyre", p.front_tyre);
   tyre("rear_tyre", p.rear_tyre);

@@ -78,33 +78,36 @@ Rider::Rider(const RiderOptions& options, const Plant& plant, const Route& route
     : options_(options), plant_(plant), route_(route), steering_(plant, options.steering) {}
 
 void Rider::update_profile(double from, double speed) {
-  // Backward over the road ahead: each point's speed is what the curve there allows and what
-  // braking within the envelope (less of it where the curve already uses the tyre sideways)
-  // leaves from the point after it.
   const std::size_t count = static_cast<std::size_t>(options_.profile_length / kProfileSpacing) + 1;
   profile_.resize(count);
-  for (std::size_t i = count; i-- > 0;) {
+  curvature_.resize(count);
+  // What each point allows by itself: the set speed, the curve, the legal limit.
+  for (std::size_t i = 0; i < count; ++i) {
     const road::AheadSample sample = route_.at(from + static_cast<double>(i) * kProfileSpacing);
+    curvature_[i] = std::abs(sample.kappa);
     double limit = options_.set_speed;
-    const double kappa = std::abs(sample.kappa);
-    if (kappa > 1e-6) limit = std::min(limit, std::sqrt(options_.lateral_accel / kappa));
+    if (curvature_[i] > 1e-6)
+      limit = std::min(limit, std::sqrt(options_.lateral_accel / curvature_[i]));
     if (options_.speed_limit_factor > 0.0 && std::isfinite(sample.speed_limit))
       limit = std::min(limit, options_.speed_limit_factor * sample.speed_limit);
-    if (i + 1 < count) {
-      const double next = profile_[i + 1];
-      const double used = std::min(1.0, next * next * kappa / options_.lateral_accel);
-      const double braking = options_.braking * std::max(0.3, std::sqrt(1.0 - used * used));
-      limit = std::min(limit, std::sqrt(next * next + 2.0 * braking * kProfileSpacing));
-    }
     profile_[i] = limit;
+  }
+  // The share of the envelope a speed leaves for braking or driving where the curvature is k.
+  const auto longitudinal_share = [&](double v, double k) {
+    const double used = std::min(1.0, v * v * k / options_.lateral_accel);
+    return std::max(0.3, std::sqrt(1.0 - used * used));
+  };
+  // Backward: no point faster than braking within the envelope leaves from the one after it.
+  for (std::size_t i = count - 1; i-- > 0;) {
+    const double next = profile_[i + 1];
+    const double braking = options_.braking * longitudinal_share(next, curvature_[i + 1]);
+    profile_[i] = std::min(profile_[i], std::sqrt(next * next + 2.0 * braking * kProfileSpacing));
   }
   // Forward from the speed ridden now: no more acceleration than the envelope leaves.
   profile_[0] = std::min(profile_[0], speed);
   for (std::size_t i = 0; i + 1 < count; ++i) {
-    const road::AheadSample sample = route_.at(from + static_cast<double>(i) * kProfileSpacing);
     const double v = profile_[i];
-    const double used = std::min(1.0, v * v * std::abs(sample.kappa) / options_.lateral_accel);
-    const double accel = options_.accel * std::max(0.3, std::sqrt(1.0 - used * used));
+    const double accel = options_.accel * longitudinal_share(v, curvature_[i]);
     profile_[i + 1] = std::min(profile_[i + 1], std::sqrt(v * v + 2.0 * accel * kProfileSpacing));
   }
 }

@@ -38,7 +38,8 @@ Scenario load_scenario(const std::string& path, const gateway::Dbc& dbc,
   s.start_road = start.text("road");
   s.start_lane = static_cast<int>(start.integer_or("lane", 0, -100, 100));
   s.start_s = start.number_or("s", 0.0, 0.0, 1e6);
-  s.start_speed = start.number("speed", 0.0, 80.0);
+  // Rides start moving: below a walking pace the plant holds the motorcycle on the rider's feet.
+  s.start_speed = start.number("speed", 1.0, 80.0);
   s.friction = config.number_or("friction", s.friction, 0.1, 1.5);
   s.seed = static_cast<std::uint64_t>(config.integer_or("seed", 1, 0, 1LL << 62));
   s.can = config.text_or("can", "udp-multicast://");

@@ -16,6 +16,14 @@ constexpr double kFallenRoll = 1.2;        // past this lean the motorcycle is o
 constexpr double kOffRoad = 6.0;           // this far from the lane centre it has left the road [m]
 constexpr double kCollisionRange = 2.0;    // centre to centre [m]
 constexpr double kLongestRoute = 20000.0;  // without an end distance [m]
+// The HMI_Command counter may advance by this much: one lost frame must not cost the next.
+constexpr int kHmiMaxDeltaCounter = 3;
+
+// The rider's regulator is discretised at the period it acts at.
+RiderOptions rider_options(RiderOptions rider, const SimulationOptions& options) {
+  rider.steering.period = options.rider_period;
+  return rider;
+}
 
 std::unique_ptr<road::GeoProjection> projection_of(const road::Map& map) {
   try {
@@ -51,8 +59,10 @@ Simulation::Simulation(const Scenario& scenario, const gateway::Dbc& dbc,
           *map_, start_of(*map_, scenario),
           scenario.end.distance > 0.0 ? scenario.end.distance + options.margin : kLongestRoute)),
       plant_(scenario.plant, scenario.friction),
-      rider_(scenario.rider, plant_, *route_),
-      sensors_(dbc, scenario.sensors, scenario.faults, projection_.get(), scenario.seed),
+      rider_(rider_options(scenario.rider, options), plant_, *route_),
+      sensors_(dbc, scenario.sensors, scenario.faults, projection_.get(), scenario.seed,
+               scenario.plant.vehicle.g),
+      hmi_checker_(kHmiMaxDeltaCounter),
       rider_every_(
           std::max(1, static_cast<int>(std::lround(options.rider_period / options.plant_step)))) {
   const road::AheadSample start = route_->at(0.0);
@@ -91,7 +101,8 @@ void Simulation::step_plant() {
   if (scenario_.lead.present) {
     if (time >= scenario_.lead.brake_at)
       lead_speed_ = std::max(scenario_.lead.brake_to, lead_speed_ - scenario_.lead.braking * dt);
-    lead_distance_ += lead_speed_ * dt;
+    // At the end of the route the lead vehicle waits there (parked beyond the ride).
+    lead_distance_ = std::min(lead_distance_ + lead_speed_ * dt, route_->length());
   }
   update_truth();
   check_end();
@@ -140,6 +151,7 @@ void Simulation::update_truth() {
     const road::AheadSample lead = route_->at(lead_distance_);
     t.lead_x = lead.x;
     t.lead_y = lead.y;
+    t.lead_yaw = lead.hdg;
     t.lead_range = lead_distance_ - position_.distance;
     t.lead_speed = lead_speed_;
   }
@@ -155,13 +167,14 @@ void Simulation::update_truth() {
 void Simulation::check_end() {
   const Truth& t = truth_;
   const EndCondition& end = scenario_.end;
-  std::ostringstream why;
   if (std::abs(t.roll) > kFallenRoll) {
+    std::ostringstream why;
     why << "the motorcycle fell (roll " << std::lround(std::abs(t.roll) * 180.0 / kPi) << " deg)";
     summary_.ended = at_distance(why.str(), t.distance);
   } else if (std::abs(t.n) > kOffRoad) {
     summary_.ended = at_distance("left the road", t.distance);
   } else if (t.lead_present && t.lead_range < kCollisionRange) {
+    std::ostringstream why;
     why << "collided with the lead vehicle at " << std::lround((t.speed - t.lead_speed) * 3.6)
         << " km/h";
     summary_.ended = at_distance(why.str(), t.distance);

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +36,9 @@ class MessageEncoder {
   // message or signal, or a value that does not fit.
   bool encode(const std::string& name, const std::vector<std::pair<std::string, double>>& values,
               CanFrame& frame, std::string& error);
+  // The same with the signals already resolved (a sender in a loop: no lookup, no allocation).
+  using Values = std::vector<std::pair<const DbcSignal*, double>>;
+  bool encode(const DbcMessage& message, const Values& values, CanFrame& frame, std::string& error);
   // The E2E counter and CRC of an already filled frame of `message` (nothing if it has none).
   void protect(const DbcMessage& message, CanFrame& frame);
   // The next `count` counter values of `message` are never sent: a receiver sees a jump.
@@ -44,6 +49,7 @@ class MessageEncoder {
  private:
   const Dbc& dbc_;
   E2eProtector protector_;
+  std::map<const DbcMessage*, std::optional<E2eSignals>> e2e_;  // looked up once per message
 };
 
 }  // namespace aras::gateway

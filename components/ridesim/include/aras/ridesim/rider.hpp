@@ -86,7 +86,8 @@ class Rider {
   double speed_integral_ = 0.0;  // [m/s]
   double warning_since_ = -1.0;  // [s], < 0: no warning shown
   bool reacted_ = false;
-  std::vector<double> profile_;  // workspace of profile_speed
+  std::vector<double> profile_;    // workspace of update_profile: speeds [m/s]
+  std::vector<double> curvature_;  // and |kappa| of its points [1/m]
 };
 
 }  // namespace aras::ridesim

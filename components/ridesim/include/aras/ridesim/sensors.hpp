@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <random>
 #include <string>
@@ -53,25 +52,31 @@ struct Fault {
   double duration = 0.0;  // [s] (a counter jump happens once, at `at`)
   std::string signal;     // kOutOfRange: the signal set to `value`
   double value = 0.0;     // its physical value
-  int jump = 5;           // kCounterJump: counter values skipped [-]
+  // kCounterJump: counter values skipped [-], 1..14. A receiver allowing a counter to advance by
+  // up to D (the gateway's max_delta_counter, 3) counts a jump below D as lost frames and refuses
+  // a larger one as a skipped counter.
+  int jump = 5;
 };
 
-// `section` may be null (all defaults). Faults are read by load_faults against the DBC.
+// `section` may be null (all defaults). Faults are read by load_faults against the DBC: a CRC or
+// counter fault on a message without E2E protection, a signal the message does not have, or an
+// out-of-range value that does not fit its signal's bits is a ConfigError naming the key.
 SensorOptions load_sensor_options(const runtime::ConfigNode* section);
 std::vector<Fault> load_faults(const runtime::ConfigNode& section, const gateway::Dbc& dbc);
 
 class Sensors {
  public:
   // `dbc` and `projection` (null: no GNSS fix can be computed, the receiver reports NoFix)
-  // outlive the sensors.
+  // outlive the sensors; `gravity` is the plant's [m/s^2], which the accelerometer senses.
   Sensors(const gateway::Dbc& dbc, const SensorOptions& options, std::vector<Fault> faults,
-          const road::GeoProjection* projection, std::uint64_t seed);
+          const road::GeoProjection* projection, std::uint64_t seed, double gravity);
 
   // Frames due in (previous time, truth.time], each stamped with its own time, in the order the
   // gateway assembles them (the message a topic publishes on last).
   void emit(const Truth& truth, std::vector<gateway::CanFrame>& frames);
 
-  // Frames not sent because of a dropout, since the start [-].
+  // Frames not sent because of a dropout, since the start [-]. A dropped frame still advances
+  // its E2E counter, as a frame lost on the wire does.
   std::uint64_t dropped() const { return dropped_; }
 
  private:
@@ -80,15 +85,22 @@ class Sensors {
     std::int64_t period_ns;
     std::int64_t next_ns;
   };
-  using Values = std::vector<std::pair<std::string, double>>;
+  // What the GNSS receiver's latency needs of an earlier truth.
+  struct Kinematics {
+    double time, x, y, yaw, speed, lateral_speed;
+  };
+  using Values = gateway::MessageEncoder::Values;
   void measure(const gateway::DbcMessage& message, const Truth& truth, Values& values);
   void send(const gateway::DbcMessage& message, double time, Values& values,
             std::vector<gateway::CanFrame>& frames);
   double noise(double sigma);
+  const Kinematics& delayed(double time) const;
 
   const gateway::Dbc& dbc_;
   SensorOptions options_;
+  double gravity_;
   std::vector<Fault> faults_;
+  std::vector<const gateway::DbcSignal*> fault_signals_;  // per fault: its out-of-range signal
   std::vector<bool> fault_started_;
   const road::GeoProjection* projection_;
   gateway::MessageEncoder encoder_;
@@ -96,9 +108,10 @@ class Sensors {
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::vector<Scheduled> schedule_;
-  std::deque<Truth> history_;  // for the GNSS latency
+  std::vector<Kinematics> history_;  // a ring, newest at head_, for the GNSS latency
+  std::size_t head_ = 0, stored_ = 0;
   std::uint64_t dropped_ = 0;
-  Values values_;  // workspace
+  Values values_;  // workspace, reserved once
 };
 
 }  // namespace aras::ridesim

@@ -45,6 +45,7 @@ struct Truth {
   // The lead vehicle.
   bool lead_present = false;
   double lead_x = 0.0, lead_y = 0.0;  // map frame [m]
+  double lead_yaw = 0.0;              // its heading, the lane's direction there [rad]
   double lead_range = 0.0;            // along the lane, centre to centre [m]
   double lead_speed = 0.0;            // [m/s]
 };

@@ -12,7 +12,7 @@ struct TyreParameters {
   double lateral_shape = 1.1;         // magic formula C of the lateral force [-], 1..1.6
   double lateral_curvature = 0.0;     // magic formula E of the lateral force [-], -1..0.9
   double slip_stiffness = 16.0;       // longitudinal force per load per unit slip ratio [-] > 0
-  double longitudinal_shape = 1.4;    // magic formula C of the longitudinal force [-], 1..1.8
+  double longitudinal_shape = 1.4;    // magic formula C of the longitudinal force [-], 1.05..1.8
 };
 
 // The pure lateral force per load F_y0 / F_z [-] at slip angle `slip` and camber `camber` (both
