@@ -26,7 +26,8 @@ import msgpack  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
-from cross_check_test import crc8_sae_j1850, protect  # noqa: E402
+from cross_check_test import protect  # noqa: E402
+from e2e import frame_crc  # noqa: E402
 
 PORT = 43122  # a multicast port of its own, not the shipped 43113
 
@@ -129,7 +130,7 @@ def main(gateway, topic, cw, dbc):
         counters = []
         for m in frames:
             data = bytes(m.data)
-            check(data[7] == crc8_sae_j1850([0x00, 0x03] + list(data[:7])), "CRC of %s" % data.hex())
+            check(data[7] == frame_crc(0x300, data), "CRC of %s" % data.hex())
             decoded = {k: float(v.phys_value) for k, v in warning.decode(data).items()}
             check(decoded["ARAS_Function"] == 1 and decoded["ARAS_Level"] == 7,
                   "curve warning UNAVAILABLE: %r" % decoded)
