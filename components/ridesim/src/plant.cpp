@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "aras/vehicle/options.hpp"
-
 namespace aras::ridesim {
 
 namespace {
@@ -253,9 +251,10 @@ double Plant::kinetic_energy(const PlantState& state) const {
          0.5 * p_.yaw_inertia * state.x[kYawRate] * state.x[kYawRate];
 }
 
-PlantParameters load_plant(const runtime::ConfigNode& plant, const runtime::ConfigNode& vehicle) {
+PlantParameters load_plant(const runtime::ConfigNode& plant,
+                           const vehicle::VehicleParameters& vehicle) {
   PlantParameters p;
-  p.vehicle = vehicle::load_vehicle(vehicle);
+  p.vehicle = vehicle;
   p.wheelbase = plant.number_or("wheelbase", p.wheelbase, 0.8, 2.5);
   p.rear_to_com = plant.number_or("rear_to_com", p.rear_to_com, 0.05, p.wheelbase - 0.05);
   p.yaw_inertia = plant.number_or("yaw_inertia", p.yaw_inertia, 1.0, 500.0);

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "aras/vehicle/options.hpp"
+
 namespace aras::ridesim {
 
 namespace {
@@ -16,13 +18,9 @@ std::string resolve(const std::string& base_file, const std::string& path) {
 
 PlantParameters load_plant_file(const std::string& path) {
   const runtime::ConfigNode plant_file = runtime::ConfigNode::load_file(path);
-  const std::string vehicle_path = resolve(path, plant_file.text("vehicle_file"));
-  const runtime::ConfigNode vehicle_file = runtime::ConfigNode::load_file(vehicle_path);
-  // Only the vehicle section of the planner's file is the simulator's business.
-  for (const std::string& key : vehicle_file.keys())
-    if (key != "vehicle") vehicle_file.skip(key);
-  const PlantParameters p = load_plant(plant_file.child("plant"), vehicle_file.child("vehicle"));
-  vehicle_file.finish();
+  const vehicle::VehicleParameters vehicle =
+      vehicle::load_vehicle_file(resolve(path, plant_file.text("vehicle_file")));
+  const PlantParameters p = load_plant(plant_file.child("plant"), vehicle);
   plant_file.finish();
   return p;
 }

@@ -14,4 +14,13 @@ VehicleParameters load_vehicle(const runtime::ConfigNode& v) {
   return p;
 }
 
+VehicleParameters load_vehicle_file(const std::string& path) {
+  const runtime::ConfigNode file = runtime::ConfigNode::load_file(path);
+  for (const std::string& key : file.keys())
+    if (key != "vehicle") file.skip(key);
+  const VehicleParameters p = load_vehicle(file.child("vehicle"));
+  file.finish();
+  return p;
+}
+
 }  // namespace aras::vehicle

@@ -136,8 +136,9 @@ class Plant {
   double mu_;
 };
 
-// The plant's extras, from the `plant:` section (every key optional, defaults above), plus the
-// vehicle section read with the planner's loader.
-PlantParameters load_plant(const runtime::ConfigNode& plant, const runtime::ConfigNode& vehicle);
+// The plant's extras, from the `plant:` section (every key optional, defaults above), with the
+// planner's vehicle parameters.
+PlantParameters load_plant(const runtime::ConfigNode& plant,
+                           const vehicle::VehicleParameters& vehicle);
 
 }  // namespace aras::ridesim
