@@ -10,6 +10,7 @@ add_subdirectory(cw)
 add_subdirectory(gateway)
 add_subdirectory(speed_alert)
 add_subdirectory(ridesim)
+add_subdirectory(fusion)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
 add_test(NAME style.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh)
