@@ -4,12 +4,12 @@ vehicle_file: ../cw/cw.yaml   # the motorcycle: the planner's `vehicle:` section
 
 fusion:
   roll_aiding: accelerometer  # accelerometer | kinematic_lean | both: what observes roll besides the gyro
-  jerk_noise: 3.0             # longitudinal jerk [m/s^3/sqrt(Hz)]
-  yaw_jerk_noise: 2.0         # [rad/s^3/sqrt(Hz)]
-  roll_jerk_noise: 30.0       # [rad/s^3/sqrt(Hz)]
+  jerk_noise: 2.0             # longitudinal jerk [m/s^3/sqrt(Hz)]
+  yaw_jerk_noise: 1.0         # [rad/s^3/sqrt(Hz)]
+  roll_jerk_noise: 15.0       # [rad/s^3/sqrt(Hz)]
   gyro_bias_walk: 2.0e-4      # [rad/s/sqrt(s)]
-  gyro_noise: 0.004           # [rad/s]
-  accel_noise: 0.4            # with what the model leaves out [m/s^2]
+  gyro_noise: 0.003           # [rad/s]
+  accel_noise: 0.2            # with what the model leaves out [m/s^2]
   wheel_speed_noise: 0.05     # the rolling front wheel [m/s]
   driven_wheel_noise: 0.4     # the driven rear wheel [m/s]
   braking_wheel_noise: 0.6    # a braked front wheel [m/s]

@@ -1,6 +1,6 @@
 # The estimator against the ride simulator's truth: the simulator's frames through the gateway
 # core into the estimator, in one process.
-add_executable(fusion_unit_tests accuracy_test.cpp)
+add_executable(fusion_unit_tests accuracy_test.cpp robustness_test.cpp)
 target_link_libraries(fusion_unit_tests PRIVATE aras_fusion_core aras_ridesim_core
                                                 GTest::gtest_main aras_warnings)
 target_include_directories(fusion_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/gateway)

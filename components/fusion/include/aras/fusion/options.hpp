@@ -20,13 +20,13 @@ struct FusionOptions {
   vehicle::VehicleParameters vehicle;  // h and r set the centre of mass above the crown circle
   RollAiding roll_aiding = RollAiding::kAccelerometer;
   // Process noise: white-noise spectral densities of what the model takes as random walks.
-  double jerk_noise = 3.0;        // longitudinal jerk [m/s^3/sqrt(Hz)] > 0
-  double yaw_jerk_noise = 2.0;    // yaw jerk [rad/s^3/sqrt(Hz)] > 0
-  double roll_jerk_noise = 30.0;  // roll jerk [rad/s^3/sqrt(Hz)] > 0
+  double jerk_noise = 2.0;        // longitudinal jerk [m/s^3/sqrt(Hz)] > 0
+  double yaw_jerk_noise = 1.0;    // yaw jerk [rad/s^3/sqrt(Hz)] > 0
+  double roll_jerk_noise = 15.0;  // roll jerk [rad/s^3/sqrt(Hz)] > 0
   double gyro_bias_walk = 2e-4;   // gyro bias drift [rad/s/sqrt(s)] >= 0
   // Measurement noise, one sigma, including what each model leaves out.
-  double gyro_noise = 0.004;  // [rad/s] > 0
-  double accel_noise = 0.4;   // side slip, vibration, pitch [m/s^2] > 0
+  double gyro_noise = 0.003;  // [rad/s] > 0
+  double accel_noise = 0.2;   // side slip, vibration, pitch [m/s^2] > 0
   // The wheels' speeds differ from the motorcycle's by their slip, which the filter does not
   // estimate: small for the rolling front wheel, more for the driven rear, most for a braked one.
   double wheel_speed_noise = 0.05;     // the rolling front wheel [m/s] > 0
