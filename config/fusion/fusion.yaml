@@ -1,6 +1,10 @@
 # Sensor fusion (aras-fusion): the estimator's options. Every key of `fusion:` is optional (the
 # defaults shown); units SI.
+node:
+  startup_timeout: 2.0        # a sensor topic silent this long after start is lost [s]
+
 vehicle_file: ../cw/cw.yaml   # the motorcycle: the planner's `vehicle:` section
+road_file: ../road/road.yaml  # its `map`'s geoReference places the GNSS fixes
 
 fusion:
   roll_aiding: accelerometer  # accelerometer | kinematic_lean | both: what observes roll besides the gyro

@@ -324,6 +324,16 @@ void Node::assess_inputs() {
   if (changed) publish_health(false);
 }
 
+void Node::set_metric(const std::string& name, double value) {
+  for (auto& [known, v] : metrics_) {
+    if (known == name) {
+      v = value;
+      return;
+    }
+  }
+  metrics_.emplace_back(name, value);
+}
+
 void Node::run_timers() {
   const std::uint64_t now = clock_.now_ns();
   for (auto& timer : timers_) {
@@ -351,6 +361,11 @@ void Node::publish_health(bool force) {
   sample.reason(report.reason);
   sample.drops(drops_);
   sample.realtime_ns(realtime_ns());
+  sample.metrics().resize(metrics_.size());
+  for (std::size_t i = 0; i < metrics_.size(); ++i) {
+    sample.metrics()[i].name(metrics_[i].first);
+    sample.metrics()[i].value(metrics_[i].second);
+  }
   sample.inputs().resize(last_inputs_.size());
   for (std::size_t i = 0; i < last_inputs_.size(); ++i) {
     const InputStatus& in = last_inputs_[i];

@@ -128,6 +128,8 @@ class Node {
 
   // The component's own verdict, merged with input freshness into aras/health.
   void set_health(HealthState state, const std::string& reason);
+  // One of the component's own figures, carried in aras/health's metrics with its latest value.
+  void set_metric(const std::string& name, double value);
   // An input sample or frame rejected as bad; reported in aras/health.
   void count_drop() { ++drops_; }
   // Called on the spin() thread whenever an input's freshness or reason changes.
@@ -224,6 +226,7 @@ class Node {
   std::unique_ptr<SimulatedTime> sim_;
   HealthState component_state_ = HealthState::kOk;
   std::string component_reason_;
+  std::vector<std::pair<std::string, double>> metrics_;
   std::uint64_t drops_ = 0;
   std::function<void(const InputStatus&)> on_input_change_;
 
