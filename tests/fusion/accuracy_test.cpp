@@ -16,15 +16,8 @@ namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr double kSettle = 3.0;  // from the start: the first course has oriented the estimate [s]
 
-FusionOptions shipped_options() {
-  return load_fusion_options(runtime::ConfigNode::load_file(ARAS_FUSION_CONFIG));
-}
-
-ridesim::Scenario scenario(const std::string& name) {
-  return ridesim::load_scenario(std::string(ARAS_SCENARIOS_DIR) + "/" + name + ".yaml",
-                                gateway::testing_support::vehicle_dbc(),
-                                ARAS_RIDESIM_CONFIG_DIR "/plant.yaml");
-}
+using test::scenario;
+using test::shipped_options;
 
 struct Accuracy {
   test::ErrorStatistics roll, roll_rate, yaw_rate, speed, accel, position, heading;

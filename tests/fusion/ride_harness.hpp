@@ -100,6 +100,17 @@ inline void ride(const ridesim::Scenario& scenario, const FusionOptions& options
   }
 }
 
+// The shipped fusion options and a shipped scenario, as the node and aras-ridesim load them.
+inline FusionOptions shipped_options() {
+  return load_fusion_options(runtime::ConfigNode::load_file(ARAS_FUSION_CONFIG));
+}
+
+inline ridesim::Scenario scenario(const std::string& name) {
+  return ridesim::load_scenario(std::string(ARAS_SCENARIOS_DIR) + "/" + name + ".yaml",
+                                gateway::testing_support::vehicle_dbc(),
+                                ARAS_RIDESIM_CONFIG_DIR "/plant.yaml");
+}
+
 // RMS and max of one error.
 struct ErrorStatistics {
   double sum_squares = 0.0, max = 0.0;

@@ -14,15 +14,8 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-FusionOptions shipped_options() {
-  return load_fusion_options(runtime::ConfigNode::load_file(ARAS_FUSION_CONFIG));
-}
-
-ridesim::Scenario scenario(const std::string& name) {
-  return ridesim::load_scenario(std::string(ARAS_SCENARIOS_DIR) + "/" + name + ".yaml",
-                                gateway::testing_support::vehicle_dbc(),
-                                ARAS_RIDESIM_CONFIG_DIR "/plant.yaml");
-}
+using test::scenario;
+using test::shipped_options;
 
 TEST(Robustness, StandingStillNeitherMovesNorTurnsAndWaitsForACourse) {
   // On its stand, leaning 5 degrees right: the rates are noise and a bias, the accelerometer sees
