@@ -66,6 +66,10 @@ TEST(AssessHealth, StaleInputDegradesAndAwaitingInputIsStarting) {
   const HealthReport degraded = assess_health(HealthState::kOk, "", {fresh, awaiting, stale});
   EXPECT_EQ(degraded.state, HealthState::kDegraded);
   EXPECT_EQ(degraded.reason, "c: writer lost");
+  const HealthReport explained =
+      assess_health(HealthState::kDegraded, "UNAVAILABLE: c lost", {fresh, stale});
+  EXPECT_EQ(explained.state, HealthState::kDegraded);
+  EXPECT_EQ(explained.reason, "UNAVAILABLE: c lost; c: writer lost");
   EXPECT_EQ(assess_health(HealthState::kFault, "solver library missing", {stale}).state,
             HealthState::kFault);
 }

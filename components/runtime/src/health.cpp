@@ -142,7 +142,12 @@ HealthReport assess_health(HealthState component_state, const std::string& compo
       awaiting = true;
     }
   }
-  if (!stale.empty()) return {HealthState::kDegraded, stale};
+  if (!stale.empty()) {
+    // The component's verdict says what the loss means for its output ("UNAVAILABLE: IMU lost").
+    if (component_state == HealthState::kDegraded && !component_reason.empty())
+      return {HealthState::kDegraded, component_reason + "; " + stale};
+    return {HealthState::kDegraded, stale};
+  }
   if (awaiting) return {HealthState::kStarting, "awaiting inputs"};
   return {component_state, component_reason};
 }

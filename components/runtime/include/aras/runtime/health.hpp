@@ -110,8 +110,9 @@ struct HealthReport {
   std::string reason;
 };
 
-// The node's state: the component's own verdict, overridden by stale inputs (DEGRADED) and by
-// inputs still awaited within their start-up timeout (STARTING).
+// The node's state: the component's own verdict, overridden by stale inputs (DEGRADED, the
+// component's DEGRADED reason first, then the stale inputs) and by inputs still awaited within
+// their start-up timeout (STARTING).
 HealthReport assess_health(HealthState component_state, const std::string& component_reason,
                            const std::vector<InputStatus>& inputs);
 
