@@ -26,4 +26,4 @@ fusion:
   reacquire_after: 3.0        # [s]
   degraded_after: 2.0         # [s] without an accepted fix: DEGRADED
   invalid_after: 30.0         # [s]: not valid
-  max_imu_gap: 0.1            # [s]
+  max_prediction_step: 0.02   # a longer gap between samples is integrated in such steps [s]

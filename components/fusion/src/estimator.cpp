@@ -46,10 +46,16 @@ void Estimator::predict(double time) {
     time_ = time;
     return;
   }
-  double dt = time - time_;
-  if (dt <= 0.0) return;
+  // A sample older than the state is applied to it as it is: at most a sample period late.
+  if (time <= time_) return;
+  // A gap (lost IMU frames: the wheels and GNSS carry on) is integrated in short steps.
+  const int steps = static_cast<int>(std::ceil((time - time_) / options_.max_prediction_step));
+  const double dt = (time - time_) / steps;
+  for (int i = 0; i < steps; ++i) propagate(dt);
   time_ = time;
-  dt = std::min(dt, options_.max_imu_gap);  // a gap is not integrated blindly
+}
+
+void Estimator::propagate(double dt) {
   const double yaw = x_[kYaw], u = x_[kSpeed];
   Matrix f = Matrix::Identity();
   f(kX, kYaw) = -u * std::sin(yaw) * dt;
@@ -191,6 +197,7 @@ void Estimator::imu(const ImuSample& sample) {
 
 void Estimator::wheels(const WheelSample& sample) {
   if (!sample.valid) return;
+  predict(sample.time);
   last_wheels_ = sample.time;
   Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
   h(0, kSpeed) = 1.0;
@@ -226,6 +233,7 @@ void Estimator::gnss(const GnssSample& sample) {
   if (!sample.valid || projection_ == nullptr || time_ < 0.0) return;
   double mx = 0.0, my = 0.0;
   if (!projection_->to_map(sample.latitude_deg, sample.longitude_deg, mx, my)) return;
+  predict(sample.time);
   const double latency = options_.gnss_latency;
   const double sigma = std::max(sample.horizontal_accuracy, 0.1);
   const bool moving = sample.speed > options_.min_course_speed;

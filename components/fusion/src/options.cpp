@@ -38,7 +38,7 @@ FusionOptions load_fusion_options(const runtime::ConfigNode& config) {
   o.reacquire_after = f.number_or("reacquire_after", o.reacquire_after, 0.1, 600.0);
   o.degraded_after = f.number_or("degraded_after", o.degraded_after, 0.1, 600.0);
   o.invalid_after = f.number_or("invalid_after", o.invalid_after, o.degraded_after, 3600.0);
-  o.max_imu_gap = f.number_or("max_imu_gap", o.max_imu_gap, 0.005, 1.0);
+  o.max_prediction_step = f.number_or("max_prediction_step", o.max_prediction_step, 0.001, 0.1);
   return o;
 }
 

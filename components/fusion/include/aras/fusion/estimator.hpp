@@ -99,7 +99,9 @@ class Estimator {
   const Matrix& covariance() const { return p_; }
 
  private:
+  // To `time` [s]; a step of `dt` [s].
   void predict(double time);
+  void propagate(double dt);
   // A scalar or vector update with innovation `y`, measurement Jacobian `h` and noise `r`;
   // returns the NIS. `gate` > 0 refuses (returns -1) an update whose NIS exceeds it.
   template <int M>

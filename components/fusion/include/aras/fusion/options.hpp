@@ -41,7 +41,8 @@ struct FusionOptions {
   double reacquire_after = 3.0;   // fixes all refused this long: the next one is taken [s]
   double degraded_after = 2.0;    // without an accepted fix this long: DEGRADED [s]
   double invalid_after = 30.0;    // ... and this long: no valid estimate [s]
-  double max_imu_gap = 0.1;       // a longer gap restarts the propagation from the last state [s]
+  // A longer gap between samples is integrated in steps of this [s].
+  double max_prediction_step = 0.02;
 };
 
 // Keys of the `fusion:` section (every one optional, the defaults above) and `vehicle_file`,
