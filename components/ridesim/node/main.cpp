@@ -1,7 +1,8 @@
 // aras-ridesim: the ride simulator. A motorcycle and its rider on an OpenDRIVE road, the sensors'
 // frames on CAN, the truth on aras/sim/truth, and the simulated clock of the run.
 //   aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]
-//                [--real-time-factor F] [--participants NAME,...] [--truth FILE] [--config FILE]
+//                [--real-time-factor F] [--participants NAME,...] [--truth FILE] [--truth-state]
+//                [--config FILE]
 // The simulation is the core (aras/ridesim/simulation.hpp); this file owns the clock, moves
 // frames between the core and the CAN backend (or a candump file), converts the truth into its
 // IDL type, and prints a status line per simulated second and a summary at the end.
@@ -16,6 +17,7 @@
 #include "aras/gateway/can_bus.hpp"
 #include "aras/gateway/candump.hpp"
 #include "aras/msg/simPubSubTypes.h"
+#include "aras/msg/statePubSubTypes.h"
 #include "aras/ridesim/scenario.hpp"
 #include "aras/ridesim/simulation.hpp"
 #include "aras/runtime/cli.hpp"
@@ -32,7 +34,7 @@ using aras::runtime::ConfigNode;
 constexpr const char* kUsage =
     "usage: aras-ridesim --scenario FILE [--clock real|fast|lockstep] [--can URL] [--duration S]\n"
     "                    [--real-time-factor F] [--participants NAME,...] [--truth FILE]\n"
-    "                    [--config FILE]\n"
+    "                    [--truth-state] [--config FILE]\n"
     "URL: udp-multicast://GROUP:PORT (default: the scenario's can) | socketcan:IFNAME |\n"
     "     candump:FILE (write a candump log with simulated-time stamps, send nothing)";
 
@@ -47,6 +49,7 @@ struct Arguments {
   double real_time_factor = -1.0;  // < 0: the clock mode's default
   std::vector<std::string> participants;
   std::string truth_file;
+  bool truth_state = false;  // also publish the truth as aras/state/vehicle (a perfect fusion)
   std::string config_file;
 };
 
@@ -89,6 +92,29 @@ void to_idl(const Truth& t, aras::msg::SimTruth& out) {
   out.lead_present(t.lead_present);
   out.lead_range(t.lead_range);
   out.lead_speed(t.lead_speed);
+}
+
+// The truth as fusion would estimate it with perfect sensors: no uncertainty, always valid.
+void to_idl(const Truth& t, const aras::road::GeoProjection* projection,
+            aras::msg::VehicleState& out) {
+  out.x(t.x);
+  out.y(t.y);
+  out.yaw(t.yaw);
+  out.speed(t.speed);
+  out.accel_x(t.accel_x);
+  out.yaw_rate(t.yaw_rate);
+  out.yaw_accel(t.yaw_accel);
+  out.roll(t.roll);
+  out.roll_rate(t.roll_rate);
+  double latitude = 0.0, longitude = 0.0;
+  if (projection != nullptr) projection->to_geodetic(t.x, t.y, latitude, longitude);
+  out.latitude_deg(latitude);
+  out.longitude_deg(longitude);
+  out.valid(true);
+  out.position_std(0.0);
+  out.yaw_std(0.0);
+  out.speed_std(0.0);
+  out.roll_std(0.0);
 }
 
 void print_status(const Truth& t) {
@@ -168,6 +194,9 @@ int run(const Arguments& args) {
   aras::runtime::Node node(node_options, owner);
   auto& truth_writer = node.advertise(aras::bus::kSimTruth);
   aras::msg::SimTruth truth;
+  aras::runtime::Publisher<aras::msg::VehicleStatePubSubType>* state_writer =
+      args.truth_state ? &node.advertise(aras::bus::kVehicleState) : nullptr;
+  aras::msg::VehicleState state;
   std::vector<aras::gateway::CanFrame> frames;
   std::uint64_t failed_sends = 0;
   double next_status = 0.0;
@@ -190,6 +219,10 @@ int run(const Arguments& args) {
     }
     to_idl(sim.truth(), truth);
     truth_writer.publish(truth);
+    if (state_writer != nullptr) {
+      to_idl(sim.truth(), sim.projection(), state);
+      state_writer->publish(state);
+    }
     if (truth_csv.is_open()) write_truth_row(truth_csv, sim.truth());
     if (sim.truth().time + 1e-9 >= next_status) {
       print_status(sim.truth());
@@ -234,6 +267,8 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app->add_option("--truth", args.truth_file, "also write the truth of every step to FILE (CSV)")
       ->type_name("FILE");
+  app->add_flag("--truth-state", args.truth_state,
+                "also publish the truth as aras/state/vehicle, in place of fusion");
   aras::runtime::add_config_option(*app, args.config_file, "ridesim/ridesim.yaml");
   return aras::runtime::run_cli(*app, argc, argv, [&] { return run(args); });
 }

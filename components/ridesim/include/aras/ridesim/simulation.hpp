@@ -57,6 +57,8 @@ class Simulation {
   bool ended() const { return !summary_.ended.empty(); }
   const Scenario& scenario() const { return scenario_; }
   const road::Map& map() const { return *map_; }
+  // The map's geoReference (null: the map has none).
+  const road::GeoProjection* projection() const { return projection_.get(); }
   std::uint64_t ignored_frames() const { return ignored_; }
 
  private:
