@@ -39,13 +39,27 @@ Accuracy measure(const ridesim::Scenario& s, const FusionOptions& options) {
   return a;
 }
 
+// One line per ride, RMS/max of each quantity (the closing note's table).
 void print(const std::string& name, const Accuracy& a) {
   std::printf(
-      "%-26s roll %5.2f/%5.2f deg  roll rate %5.2f deg/s  yaw rate %.4f  speed %.3f  "
-      "a_x %.3f  position %.2f/%.2f m  heading %.2f deg\n",
+      "%-34s roll %4.2f/%4.2f deg  roll rate %4.2f/%4.2f deg/s  yaw rate %.4f/%.4f rad/s  "
+      "speed %.3f/%.3f m/s  a_x %.3f/%.3f m/s2  position %.2f/%.2f m  heading %.2f/%.2f deg\n",
       name.c_str(), a.roll.rms() / kDegree, a.roll.max / kDegree, a.roll_rate.rms() / kDegree,
-      a.yaw_rate.rms(), a.speed.rms(), a.accel.rms(), a.position.rms(), a.position.max,
-      a.heading.rms() / kDegree);
+      a.roll_rate.max / kDegree, a.yaw_rate.rms(), a.yaw_rate.max, a.speed.rms(), a.speed.max,
+      a.accel.rms(), a.accel.max, a.position.rms(), a.position.max, a.heading.rms() / kDegree,
+      a.heading.max / kDegree);
+}
+
+// The bounds on the planner's initial state.
+void expect_within_the_planners_needs(const std::string& name, const Accuracy& a) {
+  EXPECT_LE(a.roll.rms(), 1.0 * kDegree) << name;
+  EXPECT_LE(a.roll.max, 3.0 * kDegree) << name;
+  EXPECT_LE(a.roll_rate.rms(), 2.0 * kDegree) << name;
+  EXPECT_LE(a.yaw_rate.rms(), 0.02) << name;
+  EXPECT_LE(a.speed.rms(), 0.15) << name;
+  EXPECT_LE(a.accel.rms(), 0.3) << name;
+  EXPECT_LE(a.position.rms(), 1.0) << name;
+  EXPECT_LE(a.heading.rms(), 1.0 * kDegree) << name;
 }
 
 TEST(Accuracy, EveryShippedRideWithinThePlannersNeeds) {
@@ -55,15 +69,18 @@ TEST(Accuracy, EveryShippedRideWithinThePlannersNeeds) {
         "curves_reactive", "speed_limit_drop", "lead_vehicle_braking"}) {
     const Accuracy a = measure(scenario(name), options);
     print(name, a);
-    EXPECT_LE(a.roll.rms(), 1.0 * kDegree) << name;
-    EXPECT_LE(a.roll.max, 3.0 * kDegree) << name;
-    EXPECT_LE(a.roll_rate.rms(), 2.0 * kDegree) << name;
-    EXPECT_LE(a.yaw_rate.rms(), 0.02) << name;
-    EXPECT_LE(a.speed.rms(), 0.15) << name;
-    EXPECT_LE(a.accel.rms(), 0.3) << name;
-    EXPECT_LE(a.position.rms(), 1.0) << name;
-    EXPECT_LE(a.heading.rms(), 1.0 * kDegree) << name;
+    expect_within_the_planners_needs(name, a);
   }
+}
+
+// Gyro and accelerometer biases, 1 % of frames lost, a 10 s GNSS outage and a fault of each kind
+// (config/scenarios/curves_sensor_faults.yaml): the biases are estimated, the outage dead
+// reckoned, and the planner's bounds still hold over the whole ride.
+TEST(Accuracy, AHarderSensorDayStillWithinThePlannersNeeds) {
+  const char* name = "curves_sensor_faults";
+  const Accuracy a = measure(scenario(name), shipped_options());
+  print(name, a);
+  expect_within_the_planners_needs(name, a);
 }
 
 TEST(Accuracy, RollAidingsCompared) {

@@ -3,6 +3,7 @@
 // aras/state/vehicle at each IMU sample (stamped with that sample's time), and reports the
 // estimate's state, the innovation statistics and lost inputs in aras/health.
 //   aras-fusion [--config FILE]      (default config/fusion/fusion.yaml)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,7 @@ using namespace aras::fusion;
 using aras::runtime::HealthState;
 
 constexpr double kHealthPeriod = 0.1;  // how often inputs and the estimate are judged [s]
+constexpr double kDelayWindow = 1.0;   // the state delay metric is the worst of this long [s]
 
 double seconds(const aras::msg::Header& header) {
   return static_cast<double>(header.stamp_ns()) * 1e-9;
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
         Estimator estimator(options, projection.get());
         auto& state_writer = node.advertise(aras::bus::kVehicleState);
         aras::msg::VehicleState state;
+        double worst_state_delay = 0.0;  // IMU sample to its state's publication [s]
+        double delay_window_end = kDelayWindow;
         auto& wheels = node.subscribe(
             aras::bus::kVehicleSensors,
             [&](const aras::msg::VehicleSensors& m) { estimator.wheels(to_core(m)); });
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
           // The wheels give the speed: without them the state is not one to plan on.
           to_idl(estimator.estimate(), wheels.why_stale().empty(), state);
           state_writer.publish(state, m.header().stamp_ns());
+          worst_state_delay = std::max(worst_state_delay, node.now() - seconds(m.header()));
         });
         node.every(kHealthPeriod, [&] {
           const Estimate& e = estimator.estimate();
@@ -134,12 +139,15 @@ int main(int argc, char** argv) {
           node.set_metric("gnss fixes refused [-]", static_cast<double>(s.gnss_rejected));
           node.set_metric("position std [m]", e.position_std);
           node.set_metric("roll std [rad]", e.roll_std);
+          if (node.now() >= delay_window_end) {
+            node.set_metric("IMU sample to state, worst of 1 s [s]", worst_state_delay);
+            worst_state_delay = 0.0;
+            delay_window_end = node.now() + kDelayWindow;
+          }
           if (!imu.why_stale().empty()) {
-            node.set_health(HealthState::kDegraded,
-                            "UNAVAILABLE: IMU lost (" + imu.why_stale() + ")");
+            node.set_health(HealthState::kDegraded, "UNAVAILABLE: IMU lost");
           } else if (!wheels.why_stale().empty()) {
-            node.set_health(HealthState::kDegraded,
-                            "UNAVAILABLE: wheel speeds lost (" + wheels.why_stale() + ")");
+            node.set_health(HealthState::kDegraded, "UNAVAILABLE: wheel speeds lost");
           } else if (!e.valid) {
             node.set_health(HealthState::kDegraded, "UNAVAILABLE: " + e.reason);
           } else if (e.degraded) {
