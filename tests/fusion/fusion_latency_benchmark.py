@@ -3,8 +3,10 @@ simulator in real time on a udp-multicast bus, the gateway and fusion as on the 
 --seconds. The figure is fusion's own health metric (the worst, each second, of the time from an
 IMU sample's stamp, set when the gateway published it, to the publication of its state): DDS
 delivery, the node's queue and the estimator together. Run once quiet and once with a CPU hog on
-each core. A measurement, not a test:
+each core, the gateway and fusion at normal priority, and (--realtime, root or CAP_SYS_NICE) with
+both under SCHED_FIFO as a vehicle's units would run them. A measurement, not a test:
   deploy/netns-run /usr/bin/python3 tests/fusion/fusion_latency_benchmark.py build [--seconds S]
+                   [--realtime PRIORITY]
 """
 
 import argparse
@@ -21,15 +23,16 @@ CONFIG = os.path.join(ROOT, "config")
 CAN = "udp-multicast://239.74.163.5:43180"
 
 
-def measure(build, seconds, hogs):
+def measure(build, seconds, hogs, realtime):
+    chrt = ["chrt", "-f", str(realtime)] if realtime else []
     hog_processes = [subprocess.Popen(["taskset", "-c", str(core), "sh", "-c",
                                        "while :; do :; done"], preexec_fn=die_with_parent)
                      for core in range(hogs)]
     health = Process([os.path.join(build, "components/topic/aras-topic"), "echo", "aras/health",
                       "--json", "--count", "1000000"])
-    nodes = [Process([os.path.join(build, "gateway/aras-gateway"), "--config",
-                      os.path.join(CONFIG, "can", "gateway.yaml"), "--can", CAN]),
-             Process([os.path.join(build, "components/fusion/aras-fusion")])]
+    nodes = [Process(chrt + [os.path.join(build, "gateway/aras-gateway"), "--config",
+                             os.path.join(CONFIG, "can", "gateway.yaml"), "--can", CAN]),
+             Process(chrt + [os.path.join(build, "components/fusion/aras-fusion")])]
     try:
         sim = Process([os.path.join(build, "components/ridesim/aras-ridesim"), "--scenario",
                        os.path.join(CONFIG, "scenarios", "curves_comfortable.yaml"),
@@ -63,11 +66,13 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build")
     parser.add_argument("--seconds", type=int, default=60)
+    parser.add_argument("--realtime", type=int, default=0, metavar="PRIORITY")
     args = parser.parse_args()
     for hogs in (0, os.cpu_count()):
-        d = measure(os.path.abspath(args.build), args.seconds, hogs)
-        print("%d CPU hogs: worst per second, over %d s: median %.2f ms, 90th %.2f ms, "
+        d = measure(os.path.abspath(args.build), args.seconds, hogs, args.realtime)
+        print("%s, %d CPU hogs: worst per second, over %d s: median %.2f ms, 90th %.2f ms, "
               "max %.2f ms; seconds over 2 ms: %d" % (
+                  "SCHED_FIFO %d" % args.realtime if args.realtime else "normal priority",
                   hogs, len(d), d[len(d) // 2], d[int(len(d) * 0.9)], d[-1],
                   sum(1 for x in d if x > 2.0)))
 
