@@ -153,6 +153,12 @@ int node_main(const Arguments& args) {
         aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns())));
     node.set_health(reason.empty() ? HealthState::kOk : HealthState::kDegraded, reason);
   });
+  // Lockstep: a step runs once the frames the simulator sent before it are in.
+  if (const std::string channel = bus->lockstep_channel(); !channel.empty()) {
+    node.lockstep_received(channel, [&gateway] { return gateway.frames_received(); });
+    node.lockstep_sent(channel, [&gateway] { return gateway.frames_sent(); });
+    gateway.on_each_frame([&node] { node.notify_input(); });
+  }
   gateway.start();
   return node.spin();
 }

@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -135,7 +136,7 @@ class UdpMulticastBus final : public CanBus {
  public:
   UdpMulticastBus(const std::string& url, const std::string& group, int port,
                   const std::string& interface)
-      : url_(url) {
+      : url_(url), sender_(sender_tag()) {
     fd_ = socket(AF_INET, SOCK_DGRAM, 0);
     if (fd_ < 0) throw CanBusError(url + ": socket: " + std::strerror(errno));
     const int yes = 1;
@@ -187,6 +188,10 @@ class UdpMulticastBus final : public CanBus {
           static_cast<std::size_t>(size) > sizeof buffer
               ? "datagram of " + std::to_string(size) + " bytes, larger than any frame"
               : decode_udp_multicast_datagram(buffer, static_cast<std::size_t>(size), frame);
+      // The group loops our own frames back; a CAN controller does not receive its own. Another
+      // ARAS sender's tag is no interface name: the frame is on this bus.
+      if (problem.empty() && frame.channel == sender_) continue;
+      if (problem.empty() && frame.channel.rfind(kSenderPrefix, 0) == 0) frame.channel.clear();
       if (problem.empty()) return true;
       ++malformed_;
       last_receive_error_ = url_ + ": malformed datagram: " + problem;
@@ -207,12 +212,9 @@ class UdpMulticastBus final : public CanBus {
     p.pack(frame.rtr);
     p.pack(std::string("is_error_frame"));
     p.pack(frame.error);
+    // The channel names the sender, so that it can skip its own frames (looped back).
     p.pack(std::string("channel"));
-    if (frame.channel.empty()) {
-      p.pack_nil();
-    } else {
-      p.pack(frame.channel);
-    }
+    p.pack(frame.channel.empty() ? sender_ : frame.channel);
     p.pack(std::string("dlc"));
     p.pack(static_cast<unsigned>(frame.length));
     p.pack(std::string("data"));
@@ -234,6 +236,7 @@ class UdpMulticastBus final : public CanBus {
     return true;
   }
   std::uint64_t malformed() const override { return malformed_; }
+  std::string lockstep_channel() const override { return "can:" + url_; }
 
  private:
   [[noreturn]] void fail(const std::string& why) {
@@ -242,8 +245,16 @@ class UdpMulticastBus final : public CanBus {
     throw CanBusError(url_ + ": " + why);
   }
 
+  // Unique among the buses of the machine: the process and this bus's number in it.
+  static constexpr const char* kSenderPrefix = "aras-sender-";
+  static std::string sender_tag() {
+    static std::atomic<unsigned> buses{0};
+    return kSenderPrefix + std::to_string(getpid()) + "-" + std::to_string(buses.fetch_add(1));
+  }
+
   // Any malformed datagram is rejected, never trusted.
   std::string url_;
+  std::string sender_;
   int fd_ = -1;
   sockaddr_in destination_{};
   std::uint64_t malformed_ = 0;
@@ -431,7 +442,9 @@ std::unique_ptr<CanBus> open_can_bus(const std::string& url, const CanBusOptions
         port = static_cast<int>(value);
       }
     }
-    return std::make_unique<UdpMulticastBus>(url, group, port, options.multicast_interface);
+    return std::make_unique<UdpMulticastBus>(
+        "udp-multicast://" + group + ":" + std::to_string(port), group, port,
+        options.multicast_interface);
   }
   throw CanBusError("'" + url +
                     "' is not a CAN URL (socketcan:IFNAME, udp-multicast://GROUP:PORT, "

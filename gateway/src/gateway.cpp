@@ -77,6 +77,8 @@ void Gateway::receive_loop() {
       continue;
     }
     on_frame(frame, runtime::ns_to_s(static_cast<std::int64_t>(runtime::monotonic_ns())));
+    frames_received_.fetch_add(1);
+    if (on_each_frame_) on_each_frame_();
   }
 }
 
@@ -117,7 +119,10 @@ bool Gateway::transmit(const TransmitMapping& mapping, const std::vector<double>
   std::string error;
   if (encode_transmit(mapping, values, frame, error)) {
     encoder_.protect(*mapping.message, frame);
-    if (bus_.send(frame)) return true;
+    if (bus_.send(frame)) {
+      frames_sent_.fetch_add(1);
+      return true;
+    }
     error = mapping.message->name + ": " + bus_.last_error();
   }
   std::lock_guard<std::mutex> lock(mutex_);

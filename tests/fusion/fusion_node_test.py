@@ -2,7 +2,8 @@
 - lockstep, the paper's Fig. 7 ride: simulator frames -> gateway -> fusion -> road -> cw, and the
   same ride with the simulator's truth published straight as aras/state/vehicle. The first curve
   warning with fusion in the loop comes within 5 m of where it comes on the truth, and the
-  states fusion published on the way match the truth;
+  states fusion published on the way match the truth. The CAN frames are in the lockstep marks:
+  the fused ride again with a CPU hog gives the same warnings bit for bit;
 - simulated clock (the simulator at 10x), IMU frames gone for 2 s: fusion says UNAVAILABLE (IMU
   lost) and publishes no state, then recovers once they return;
 - wall clock: the state at the IMU's rate, valid, and how long after its IMU sample it went out.
@@ -16,11 +17,12 @@ import csv
 import json
 import math
 import os
+import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import Process, check, die_with_parent  # noqa: E402
 
 RIDESIM, GATEWAY, FUSION, ROAD, CW, TOPIC, CONFIG = sys.argv[1:8]
 SCENARIOS = os.path.join(CONFIG, "scenarios")
@@ -67,10 +69,13 @@ def stamp(sample):
     return sample["header"]["stamp_ns"] * 1e-9
 
 
-def lockstep_ride(workdir, with_fusion):
+def lockstep_ride(workdir, with_fusion, hog=False):
     """The Fig. 7 ride in lockstep; returns (warnings, states, truth)."""
     tag = "fusion" if with_fusion else "truth"
     lockstep = {"ARAS_CLOCK": "lockstep"}
+    # One core busy for the whole run, as any other load would keep it.
+    hog_process = subprocess.Popen(["taskset", "-c", "0", "sh", "-c", "while :; do :; done"],
+                                   preexec_fn=die_with_parent) if hog else None
     recorders = [echo("aras/warning", {}), echo("aras/state/vehicle", {})]
     nodes = []
     if with_fusion:
@@ -88,6 +93,9 @@ def lockstep_ride(workdir, with_fusion):
     finally:
         for node in reversed(nodes):
             node.stop()
+        if hog_process is not None:
+            hog_process.kill()
+            hog_process.wait()
     warnings, states = (samples(r) for r in recorders)
     warnings = [w for w in warnings if w["function"] == "ARAS_FUNCTION_CURVE_WARNING"]
     return warnings, states, Truth(truth_file)
@@ -139,12 +147,19 @@ def test_fig7_warning(workdir):
     warnings, states, truth = lockstep_ride(workdir, with_fusion=True)
     fused, fused_time = first_warning(warnings, truth, "fusion")
     accuracy = check_states_match_truth(states, truth)
+    again, _, _ = lockstep_ride(workdir, with_fusion=True, hog=True)
+    if again != warnings:
+        differ = [(a, b) for a, b in zip(warnings, again) if a != b]
+        raise AssertionError("the fused ride with a CPU hog warns otherwise: %d and %d warnings, "
+                             "first difference %r" % (len(warnings), len(again), differ[:1]))
+    fused_warnings = warnings
     warnings, _, truth = lockstep_ride(workdir, with_fusion=False)
     true, true_time = first_warning(warnings, truth, "truth")
     check(abs(fused - true) <= 5.0, "first CAUTIONARY at %.1f m with fusion, %.1f m on the truth"
           % (fused, true))
     print("Fig. 7: first CAUTIONARY at %.1f m (t %.2f s) with fusion, %.1f m (t %.2f s) on the "
-          "truth: %.1f m apart; %s" % (fused, fused_time, true, true_time, fused - true, accuracy))
+          "truth: %.1f m apart; %s; %d warnings bit-identical with a CPU hog"
+          % (fused, fused_time, true, true_time, fused - true, accuracy, len(fused_warnings)))
 
 
 def scenario_without_imu(workdir):

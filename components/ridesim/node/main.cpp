@@ -197,22 +197,36 @@ int run(const Arguments& args) {
   aras::runtime::Publisher<aras::msg::VehicleStatePubSubType>* state_writer =
       args.truth_state ? &node.advertise(aras::bus::kVehicleState) : nullptr;
   aras::msg::VehicleState state;
-  std::vector<aras::gateway::CanFrame> frames;
-  std::uint64_t failed_sends = 0;
+  std::vector<aras::gateway::CanFrame> frames, inbox;
+  std::uint64_t failed_sends = 0, frames_sent = 0, frames_received = 0;
+  // What the bus holds now, into the inbox; polled by lockstep while a step waits for frames.
+  const auto take_received = [&] {
+    aras::gateway::CanFrame received;
+    while (bus && bus->receive(received, 0)) {
+      inbox.push_back(received);
+      ++frames_received;
+    }
+    return frames_received;
+  };
+  if (bus && !bus->lockstep_channel().empty()) {
+    node.lockstep_received(bus->lockstep_channel(), take_received);
+    node.lockstep_sent(bus->lockstep_channel(), [&] { return frames_sent; });
+  }
   double next_status = 0.0;
   const std::uint64_t wall_start = aras::runtime::monotonic_ns();
 
   node.every(kClockStep, [&] {
-    if (bus) {
-      aras::gateway::CanFrame received;
-      while (bus->receive(received, 0)) sim.receive(received);
-    }
+    take_received();
+    for (const auto& received : inbox) sim.receive(received);
+    inbox.clear();
     frames.clear();
     sim.advance_to(node.now(), frames);
     for (const auto& frame : frames) {
       if (candump.is_open()) {
         candump << aras::gateway::format_candump_line(frame) << '\n';
-      } else if (!bus->send(frame)) {
+      } else if (bus->send(frame)) {
+        ++frames_sent;
+      } else {
         ++failed_sends;
         node.count_drop();
       }

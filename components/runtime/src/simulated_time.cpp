@@ -11,7 +11,9 @@ namespace aras::runtime {
 
 namespace {
 
-constexpr std::uint64_t kPollNs = 50'000'000;         // wall-clock checks while waiting
+constexpr std::uint64_t kPollNs = 50'000'000;  // wall-clock checks while waiting
+// ... while a step waits for a channel outside DDS, which wakes nothing
+constexpr std::uint64_t kChannelPollNs = 500'000;
 constexpr std::uint64_t kJoinRepeatNs = 200'000'000;  // until the owner has matched our ack
 
 std::uint64_t seconds_ns(double seconds) {
@@ -106,12 +108,33 @@ std::vector<WriterMark> Node::own_marks() const {
   }
   const auto& health = *health_->publisher;
   out.push_back({health.source(), health.topic(), health.last_sequence_number()});
+  for (const Channel& channel : sent_channels_)
+    out.push_back({options_.component, channel.name, channel.count()});
   return out;
+}
+
+void Node::lockstep_sent(const std::string& channel, std::function<std::uint64_t()> sent) {
+  sent_channels_.push_back({channel, std::move(sent)});
+}
+
+void Node::lockstep_received(const std::string& channel, std::function<std::uint64_t()> received) {
+  received_channels_.push_back({channel, std::move(received)});
 }
 
 bool Node::inputs_arrived(const StepMarks& marks, std::string& waiting) const {
   for (const auto& subscription : subscriptions_) {
     if (!subscription->has_all(marks, waiting)) return false;
+  }
+  for (const Channel& channel : received_channels_) {
+    std::uint64_t expected = 0;
+    for (const WriterMark& mark : marks.on_topic(channel.name))
+      if (mark.source != options_.component) expected += mark.sequence_number;
+    const std::uint64_t received = channel.count();
+    if (received < expected) {
+      waiting = channel.name + " message " + std::to_string(received + 1) + " of " +
+                std::to_string(expected);
+      return false;
+    }
   }
   return true;
 }
@@ -186,7 +209,8 @@ int Node::spin_follower() {
       sim.ack_writer->publish(sim.ack);
       next_join = now + kJoinRepeatNs;
     }
-    wait_until(std::min(watchdog.kick(), monotonic_ns() + kPollNs));
+    const bool step_waits = sim.pending.has_value() && !received_channels_.empty();
+    wait_until(std::min(watchdog.kick(), monotonic_ns() + (step_waits ? kChannelPollNs : kPollNs)));
   }
   return 0;
 }
@@ -206,7 +230,8 @@ int Node::spin_owner() {
       take_inputs();
       if (done()) return true;
       if (monotonic_ns() > give_up) return false;
-      wait_until(std::min(watchdog.kick(), monotonic_ns() + kPollNs));
+      const std::uint64_t poll = received_channels_.empty() ? kPollNs : kChannelPollNs;
+      wait_until(std::min(watchdog.kick(), monotonic_ns() + poll));
     }
     return true;
   };

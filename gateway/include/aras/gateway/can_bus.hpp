@@ -38,6 +38,9 @@ class CanBus {
   virtual bool end_of_input() const { return false; }
   // Frames the backend itself rejected as malformed (bad datagrams, bad log lines).
   virtual std::uint64_t malformed() const { return 0; }
+  // The name under which lockstep runs count this bus's frames, the same in every process on
+  // it ("can:udp-multicast://239.74.163.2:43113"); empty for a replay, which cannot take part.
+  virtual std::string lockstep_channel() const { return ""; }
   // Why the last send failed. Written by send() only, so a sending thread may read it while
   // another receives.
   const std::string& last_error() const { return last_error_; }

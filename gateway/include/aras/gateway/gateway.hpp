@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <ostream>
@@ -73,6 +74,13 @@ class Gateway {
   // reported in health) when a value cannot be encoded or the bus refuses the frame.
   bool transmit(const TransmitMapping& mapping, const std::vector<double>& values);
 
+  // Lockstep over CAN: the frames the receive thread has taken (each once its samples are
+  // queued) and those sent, since start [-]; `notify` runs on the receive thread after each
+  // frame (the node wakes its loop). Set before start().
+  std::uint64_t frames_received() const { return frames_received_.load(); }
+  std::uint64_t frames_sent() const { return frames_sent_.load(); }
+  void on_each_frame(std::function<void()> notify) { on_each_frame_ = std::move(notify); }
+
   std::uint64_t drops() const;          // frames and samples not passed on, since start [-]
   std::uint64_t send_failures() const;  // [-]
   // Empty when all is well; else why the gateway is DEGRADED at `now` [s, monotonic]: the
@@ -107,6 +115,8 @@ class Gateway {
 
   std::atomic<bool> running_{false};
   std::atomic<bool> input_ended_{false};
+  std::atomic<std::uint64_t> frames_received_{0}, frames_sent_{0};
+  std::function<void()> on_each_frame_;
   std::thread receiver_;
 };
 

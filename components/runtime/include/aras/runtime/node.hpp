@@ -132,6 +132,16 @@ class Node {
   void set_metric(const std::string& name, double value);
   // An input sample or frame rejected as bad; reported in aras/health.
   void count_drop() { ++drops_; }
+  // Lockstep over a channel outside DDS (the CAN bus between the ride simulator and the
+  // gateway): `sent` counts this node's messages on `channel` so far, reported with its writers'
+  // marks at every step ...
+  void lockstep_sent(const std::string& channel, std::function<std::uint64_t()> sent);
+  // ... and `received` those it has received from the others: a step runs only once every
+  // message they sent before it has arrived. It is polled while a step waits, so it may take
+  // what is waiting; another thread's notify_input() wakes the loop to poll at once.
+  void lockstep_received(const std::string& channel, std::function<std::uint64_t()> received);
+  // From any thread: an input outside DDS arrived.
+  void notify_input() { wake(); }
   // Called on the spin() thread whenever an input's freshness or reason changes.
   void on_input_change(std::function<void(const InputStatus&)> callback) {
     on_input_change_ = std::move(callback);
@@ -159,6 +169,10 @@ class Node {
   };
   struct HealthWriter;
   struct SimulatedTime;
+  struct Channel {
+    std::string name;
+    std::function<std::uint64_t()> count;
+  };
   // A writer and the reader of its own topic that watches for other writers of its instances.
   struct Mirror {
     PublisherBase* publisher;
@@ -220,6 +234,7 @@ class Node {
   std::vector<bool> required_;  // per subscription: counts for the health state
   std::vector<Timer> timers_;
   std::uint64_t next_health_ns_ = 0;
+  std::vector<Channel> sent_channels_, received_channels_;  // lockstep outside DDS
 
   std::optional<ClockOwnerOptions> owner_;
   std::unique_ptr<HealthWriter> health_;
