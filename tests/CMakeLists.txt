@@ -11,6 +11,8 @@ add_subdirectory(gateway)
 add_subdirectory(speed_alert)
 add_subdirectory(ridesim)
 add_subdirectory(fusion)
+add_subdirectory(hmi)
+add_subdirectory(fcw)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
 add_test(NAME style.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh)

@@ -1,0 +1,64 @@
+#include <string>
+#include <vector>
+
+#include "aras/hmi/hmi_manager.hpp"
+
+namespace aras::hmi {
+
+namespace {
+
+DeviceAction load_action(const runtime::ConfigNode& c) {
+  DeviceAction a;
+  const std::string colour = c.has("colour") ? c.choice("colour", {"none", "orange", "red"}) : "";
+  a.colour = colour == "orange" ? Colour::kOrange : colour == "red" ? Colour::kRed : Colour::kNone;
+  a.blink = c.flag_or("blink", false);
+  a.throttle_haptic = c.number_or("throttle_haptic", 0.0, 0.0, 1.0);
+  a.glove_vibration = c.number_or("glove_vibration", 0.0, 0.0, 1.0);
+  a.helmet_vibration = c.number_or("helmet_vibration", 0.0, 0.0, 1.0);
+  return a;
+}
+
+HmiSetup load_setup(const runtime::ConfigNode& c, const std::string& name) {
+  HmiSetup s;
+  s.name = name;
+  s.log_only = c.flag_or("log_only", false);
+  if (s.log_only) return s;
+  s.cautionary = load_action(c.child("cautionary"));
+  s.imminent = load_action(c.child("imminent"));
+  return s;
+}
+
+}  // namespace
+
+HmiOptions load_hmi_options(const runtime::ConfigNode& config, double silent_after) {
+  HmiOptions o;
+  o.rate = config.number("rate", 1.0, 100.0);
+  o.check_rate = config.number("check_rate", 10.0, 1000.0);
+  o.min_display_time = config.number("min_display_time", 0.0, 10.0);
+  o.silent_after = silent_after;
+
+  const runtime::ConfigNode functions = config.child("functions");
+  for (const std::string& key : functions.keys()) {
+    std::size_t i = 0;
+    while (i < kFunctionCount && key != to_string(static_cast<ArasFunction>(i))) ++i;
+    if (i == kFunctionCount) {
+      throw runtime::ConfigError(functions.where(key) +
+                                 ": not an ARAS function (curve_warning, speed_alert, "
+                                 "frontal_collision_warning, intersection_support, "
+                                 "lane_change_support)");
+    }
+    o.functions[i].expected = true;
+    o.functions[i].show_unavailable = functions.child(key).flag_or("show_unavailable", false);
+  }
+
+  const runtime::ConfigNode setups = config.child("setups");
+  const std::vector<std::string> names = setups.keys();
+  const std::string chosen = config.choice("setup", names);
+  for (const std::string& name : names) {
+    const HmiSetup setup = load_setup(setups.child(name), name);
+    if (name == chosen) o.setup = setup;
+  }
+  return o;
+}
+
+}  // namespace aras::hmi

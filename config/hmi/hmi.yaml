@@ -1,0 +1,31 @@
+# HMI manager (components/hmi): which warning the rider is shown, and how. SI units in brackets;
+# ranges are enforced when loading, and an unknown key is an error.
+
+node:
+  startup_timeout: 2.0      # [s] 0.01-600
+
+rate: 10.0                  # aras/hmi/command samples per second when nothing changes [Hz] 1-100
+check_rate: 100.0           # silence and the minimum display time judged this often [Hz] 10-1000
+# What is shown stays at least this long, unless something more urgent comes: an icon never
+# flickers [s] 0-10.
+min_display_time: 1.0
+
+# The functions on this vehicle's bus. One whose instance of aras/warning goes silent (no sample
+# within the topic's deadline, 0.3 s) counts as unavailable, by name. `show_unavailable`: its
+# UNAVAILABLE shows the "system unavailable" icon when nothing warns.
+functions:
+  curve_warning: {show_unavailable: true}
+  speed_alert: {show_unavailable: false}
+  frontal_collision_warning: {show_unavailable: false}
+
+# The paper's Table 1, and "off". Each level: `colour` (none | orange | red), `blink`, and the
+# intensities 0-1 of `throttle_haptic`, `glove_vibration` and `helmet_vibration` (optional, 0).
+setup: effective            # acceptance | effective | off
+setups:
+  acceptance:               # for acceptance: the haptic throttle, a constant icon
+    cautionary: {colour: orange, throttle_haptic: 0.4}
+    imminent: {colour: red, throttle_haptic: 1.0}
+  effective:                # for effectiveness: the vibrating glove, the red icon blinks
+    cautionary: {colour: orange, glove_vibration: 0.4}
+    imminent: {colour: red, blink: true, glove_vibration: 1.0}
+  off: {log_only: true}     # chosen and published, no device driven: the baseline rides
