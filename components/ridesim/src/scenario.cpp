@@ -70,6 +70,7 @@ Scenario load_scenario(const std::string& path, const gateway::Dbc& dbc,
     s.lead.brake_at = lead.number_or("brake_at", s.lead.brake_at, 0.0, 1e9);
     s.lead.braking = lead.number_or("braking", s.lead.braking, 0.1, 12.0);
     s.lead.brake_to = lead.number_or("brake_to", s.lead.brake_to, 0.0, 80.0);
+    s.lead.lane_offset = lead.number_or("lane_offset", s.lead.lane_offset, -20.0, 20.0);
   }
   if (config.has("end")) {
     const runtime::ConfigNode end = config.child("end");

@@ -15,6 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kFallenRoll = 1.2;        // past this lean the motorcycle is on the ground [rad]
 constexpr double kOffRoad = 6.0;           // this far from the lane centre it has left the road [m]
 constexpr double kCollisionRange = 2.0;    // centre to centre [m]
+constexpr double kSameLane = 1.5;          // lateral distance within which it is reached [m]
 constexpr double kLongestRoute = 20000.0;  // without an end distance [m]
 // The HMI_Command counter may advance by this much: one lost frame must not cost the next.
 constexpr int kHmiMaxDeltaCounter = 3;
@@ -149,8 +150,8 @@ void Simulation::update_truth() {
   t.lead_present = scenario_.lead.present;
   if (t.lead_present) {
     const road::AheadSample lead = route_->at(lead_distance_);
-    t.lead_x = lead.x;
-    t.lead_y = lead.y;
+    t.lead_x = lead.x - scenario_.lead.lane_offset * std::sin(lead.hdg);
+    t.lead_y = lead.y + scenario_.lead.lane_offset * std::cos(lead.hdg);
     t.lead_yaw = lead.hdg;
     t.lead_range = lead_distance_ - position_.distance;
     t.lead_speed = lead_speed_;
@@ -173,7 +174,8 @@ void Simulation::check_end() {
     summary_.ended = at_distance(why.str(), t.distance);
   } else if (std::abs(t.n) > kOffRoad) {
     summary_.ended = at_distance("left the road", t.distance);
-  } else if (t.lead_present && t.lead_range < kCollisionRange) {
+  } else if (t.lead_present && t.lead_range < kCollisionRange &&
+             std::abs(scenario_.lead.lane_offset - t.n) < kSameLane) {
     std::ostringstream why;
     why << "collided with the lead vehicle at " << std::lround((t.speed - t.lead_speed) * 3.6)
         << " km/h";

@@ -25,6 +25,8 @@ struct LeadVehicle {
   double brake_at = 1e9;  // [s]
   double braking = 4.0;   // [m/s^2] > 0
   double brake_to = 0.0;  // [m/s] >= 0
+  // Left of the ridden lane's centre (3.5: the next lane, which the rider passes) [m]
+  double lane_offset = 0.0;
 };
 
 struct EndCondition {
