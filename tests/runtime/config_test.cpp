@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "aras/runtime/node.hpp"
 
@@ -29,6 +30,25 @@ TEST(Config, ReadsValuesWithinRange) {
   EXPECT_EQ(planner.integer("nodes", 100, 1000), 120);
   EXPECT_DOUBLE_EQ(planner.number_or("absent", 2.5, 0, 10), 2.5);
   EXPECT_NO_THROW(config.finish());
+}
+
+TEST(Config, SetReplacesOrAddsAValueAndTheComponentStillJudgesIt) {
+  const auto config = ConfigNode::from_string("map: a.xodr\nplanner:\n  rate: 10\n", "road.yaml");
+  config.set("map=/maps/b.xodr");
+  config.set("planner.rate=20");
+  config.set("ahead.length=300");
+  EXPECT_EQ(config.text("map"), "/maps/b.xodr");
+  EXPECT_DOUBLE_EQ(config.child("planner").number("rate", 1, 100), 20.0);
+  EXPECT_DOUBLE_EQ(config.child("ahead").number("length", 1, 1000), 300.0);
+  EXPECT_NO_THROW(config.finish());
+
+  const auto typo = ConfigNode::from_string("rate: 10\n", "cw.yaml");
+  typo.set("rat=20");
+  typo.number("rate", 1, 100);
+  EXPECT_EQ(error_of([&] { typo.finish(); }), "cw.yaml: rat: unknown key");
+  EXPECT_NE(error_of([&] { typo.set("rate.x=1"); }).find("a value, not a section"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { typo.set("rate"); }).find("expected KEY=VALUE"), std::string::npos);
 }
 
 TEST(Config, MissingFileNamesTheFile) {

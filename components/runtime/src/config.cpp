@@ -99,6 +99,45 @@ ConfigNode ConfigNode::child(const std::string& key) const {
   return ConfigNode(shared_, value, full_key(key));
 }
 
+void ConfigNode::set(const std::string& assignment) const {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw ConfigError("--set " + assignment + ": expected KEY=VALUE");
+  const std::string key = assignment.substr(0, equals);
+  YAML::Node node = shared_->root;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', at);
+    const std::string part =
+        key.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
+    if (part.empty()) throw ConfigError("--set " + assignment + ": empty key in '" + key + "'");
+    if (dot == std::string::npos) {
+      node[part] = assignment.substr(equals + 1);
+      return;
+    }
+    YAML::Node next = node[part];
+    if (next.IsDefined() && !next.IsMap())
+      throw ConfigError(shared_->file + ": " + key.substr(0, dot) +
+                        ": a value, not a section (--set " + assignment + ")");
+    if (!next.IsDefined()) node[part] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[part]);
+    at = dot + 1;
+  }
+}
+
+std::vector<std::string> ConfigNode::texts(const std::string& key) const {
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined()) throw ConfigError(where(key) + ": missing value");
+  if (!value.IsSequence()) throw ConfigError(where(key) + ": must be a list");
+  std::vector<std::string> out;
+  for (const auto& item : value) {
+    if (!item.IsScalar()) throw ConfigError(where(key) + ": must be a list of single values");
+    out.push_back(item.Scalar());
+  }
+  shared_->used.insert(full_key(key));
+  return out;
+}
+
 YAML::Node ConfigNode::required_scalar(const std::string& key) const {
   YAML::Node value = node_[key];
   if (!value.IsDefined()) throw ConfigError(where(key) + ": missing value");

@@ -45,6 +45,12 @@ class ConfigNode {
                           std::int64_t max) const;
   std::string text(const std::string& key) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
+  // Replaces (or adds) one value of the file from "section.key=value" (a launch file's or a
+  // bench's variation of the shipped file); what the component then does not read is an unknown
+  // key like any other. ConfigError for a malformed assignment or a path through a value.
+  void set(const std::string& assignment) const;
+  // A list of single values (`[a, b]` or one `- item` per line), as strings.
+  std::vector<std::string> texts(const std::string& key) const;
   // One of `allowed`.
   std::string choice(const std::string& key, const std::vector<std::string>& allowed) const;
   bool flag_or(const std::string& key, bool fallback) const;
