@@ -5,6 +5,7 @@ node:
 
 vehicle_file: ../cw/cw.yaml   # the motorcycle: the planner's `vehicle:` section
 road_file: ../road/road.yaml  # its `map`'s geoReference places the GNSS fixes
+# map: ../maps/other.xodr     # instead of road_file's map (a launch file that rides another road)
 
 fusion:
   roll_aiding: accelerometer  # accelerometer | kinematic_lean | both: what observes roll besides the gyro

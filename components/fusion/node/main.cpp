@@ -86,14 +86,24 @@ void to_idl(const Estimate& e, bool inputs_fresh, aras::msg::VehicleState& m) {
   m.roll_std(e.roll_std);
 }
 
-// The map whose geoReference places GNSS fixes: the digital road's (`road_file`'s `map`).
-std::unique_ptr<aras::road::GeoProjection> projection_of(const std::string& road_config) {
-  const auto road = aras::runtime::ConfigNode::load_file(road_config);
-  for (const std::string& key : road.keys())
-    if (key != "map") road.skip(key);
-  std::filesystem::path map(road.text("map"));
-  road.finish();
-  if (map.is_relative()) map = std::filesystem::path(road_config).parent_path() / map;
+// The map whose geoReference places GNSS fixes: `map` if the file sets one (a launch file's
+// other road), else the digital road's (`road_file`'s `map`), so that the two cannot disagree.
+std::unique_ptr<aras::road::GeoProjection> projection_of(const aras::runtime::ConfigNode& config) {
+  const std::filesystem::path dir = std::filesystem::path(config.file()).parent_path();
+  std::filesystem::path road_file(config.text("road_file"));
+  if (road_file.is_relative()) road_file = dir / road_file;
+  std::filesystem::path map;
+  if (config.has("map")) {
+    map = config.text("map");
+    if (map.is_relative()) map = dir / map;
+  } else {
+    const auto road = aras::runtime::ConfigNode::load_file(road_file.lexically_normal().string());
+    for (const std::string& key : road.keys())
+      if (key != "map") road.skip(key);
+    map = road.text("map");
+    road.finish();
+    if (map.is_relative()) map = road_file.parent_path() / map;
+  }
   const aras::road::Map parsed = aras::road::load_opendrive(map.lexically_normal().string());
   return std::make_unique<aras::road::GeoProjection>(parsed.header);
 }
@@ -104,12 +114,9 @@ int main(int argc, char** argv) {
   return aras::runtime::run_node(
       argc, argv, "aras-fusion", "fusion/fusion.yaml", [](const aras::runtime::ConfigNode& config) {
         const FusionOptions options = load_fusion_options(config);
-        std::filesystem::path road_file(config.text("road_file"));
-        if (road_file.is_relative())
-          road_file = std::filesystem::path(config.file()).parent_path() / road_file;
+        const auto projection = projection_of(config);
         const auto node_options = aras::runtime::load_node_options(config, "fusion");
         config.finish();
-        const auto projection = projection_of(road_file.lexically_normal().string());
 
         aras::runtime::Node node(node_options);
         Estimator estimator(options, projection.get());
