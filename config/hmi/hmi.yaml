@@ -10,9 +10,12 @@ check_rate: 100.0           # silence and the minimum display time judged this o
 # flickers [s] 0-10.
 min_display_time: 1.0
 
-# The functions on this vehicle's bus. One whose instance of aras/warning goes silent (no sample
-# within the topic's deadline, 0.3 s) counts as unavailable, by name. `show_unavailable`: its
-# UNAVAILABLE shows the "system unavailable" icon when nothing warns.
+# A function whose instance of aras/warning has no sample for this long is silent, so unavailable:
+# 2.5 periods of a 10 Hz function, so that a lost one is shown within 0.3 s [s] 0.01 up to the
+# topic's deadline (0.3).
+silent_after: 0.25
+# The functions on this vehicle's bus; a silent one counts as unavailable, by name.
+# `show_unavailable`: its UNAVAILABLE shows the "system unavailable" icon when nothing warns.
 functions:
   curve_warning: {show_unavailable: true}
   speed_alert: {show_unavailable: false}

@@ -11,7 +11,7 @@
 namespace aras::hmi {
 namespace {
 
-constexpr double kSilentAfter = 0.3;  // aras/warning's deadline [s]
+constexpr double kDeadline = 0.3;  // aras/warning's [s]
 
 // The shipped file, with another `setup:` where a test asks for one.
 HmiOptions shipped(const std::string& setup = "effective") {
@@ -25,7 +25,7 @@ HmiOptions shipped(const std::string& setup = "effective") {
   yaml.replace(at, key.size(), "setup: " + setup);
   const auto config = runtime::ConfigNode::from_string(yaml, ARAS_HMI_CONFIG);
   config.skip("node");
-  HmiOptions o = load_hmi_options(config, kSilentAfter);
+  HmiOptions o = load_hmi_options(config, kDeadline);
   config.finish();
   return o;
 }
@@ -102,10 +102,11 @@ TEST(HmiManager, OffSetupChoosesAndPublishesButDrivesNoDevice) {
 TEST(HmiManager, BadConfigurationIsNamed) {
   const auto bad = [](const std::string& yaml) {
     const auto config = runtime::ConfigNode::from_string(yaml, "hmi.yaml");
-    return load_hmi_options(config, kSilentAfter);
+    return load_hmi_options(config, kDeadline);
   };
   const std::string base =
-      "rate: 10\ncheck_rate: 100\nmin_display_time: 1\nsetups: {off: {log_only: true}}\n";
+      "rate: 10\ncheck_rate: 100\nmin_display_time: 1\nsilent_after: 0.25\n"
+      "setups: {off: {log_only: true}}\n";
   EXPECT_THROW(bad(base + "setup: off\nfunctions: {curve_warnin: {}}\n"), runtime::ConfigError);
   EXPECT_THROW(bad(base + "setup: loud\nfunctions: {}\n"), runtime::ConfigError);
   EXPECT_NO_THROW(bad(base + "setup: off\nfunctions: {curve_warning: {}}\n"));
@@ -173,7 +174,7 @@ TEST(HmiManager, ASilentFunctionIsUnavailableByNameAndTheCurveWarningsShowsItsIc
     m.on_warning(t, warning(ArasFunction::kSpeedAlert, WarningLevel::kNone));
     m.on_warning(t, warning(ArasFunction::kFrontalCollisionWarning, WarningLevel::kNone));
   }
-  // The curve warning last spoke at 1.0 s: silent past 1.3 s.
+  // The curve warning last spoke at 1.0 s: silent past 1.25 s.
   m.update(3.0);
   const HmiCommand& c = m.command();
   EXPECT_EQ(c.level, WarningLevel::kUnavailable);

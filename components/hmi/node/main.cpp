@@ -50,16 +50,15 @@ void to_idl(const HmiCommand& c, msg::HmiCommand& m) {
   m.helmet_vibration(c.devices.helmet_vibration);
 }
 
+// What the rider is shown and the devices do (the reason aside): a log line when it changes.
 std::string describe(const HmiCommand& c) {
   std::string text = std::string(to_string(c.function)) + " " + aras::warning::to_string(c.level);
-  if (!c.reason.empty()) text += " (" + c.reason + ")";
-  char devices[128];
-  std::snprintf(devices, sizeof devices,
-                ": icon %d colour %d%s, throttle %.2f, glove %.2f, helmet %.2f",
-                static_cast<int>(c.icon), static_cast<int>(c.devices.colour),
-                c.devices.blink ? " blinking" : "", c.devices.throttle_haptic,
-                c.devices.glove_vibration, c.devices.helmet_vibration);
+  char devices[160];
+  std::snprintf(devices, sizeof devices, ": icon %s %s%s, throttle %.2f, glove %.2f, helmet %.2f",
+                to_string(c.icon), to_string(c.devices.colour), c.devices.blink ? " blinking" : "",
+                c.devices.throttle_haptic, c.devices.glove_vibration, c.devices.helmet_vibration);
   text += devices;
+  for (const ArasFunction f : c.active) text += std::string("; also ") + to_string(f);
   for (const ArasFunction f : c.unavailable) text += std::string("; unavailable ") + to_string(f);
   return text;
 }
@@ -77,12 +76,18 @@ int run(const aras::runtime::ConfigNode& config) {
     to_idl(manager.command(), command);
     writer.publish(command);
   };
+  std::string last_logged;
   // Publishes a changed command at once; true if it did.
   const auto arbitrate = [&] {
     if (!manager.update(node.now())) return false;
     publish();
-    aras::runtime::log(aras::runtime::LogLevel::kInfo,
-                       "setup " + options.setup.name + ": " + describe(manager.command()));
+    const HmiCommand& c = manager.command();
+    if (std::string shown = describe(c); shown != last_logged) {
+      aras::runtime::log(aras::runtime::LogLevel::kInfo,
+                         "setup " + options.setup.name + ": " + shown +
+                             (c.reason.empty() ? "" : " (" + c.reason + ")"));
+      last_logged = std::move(shown);
+    }
     return true;
   };
   FunctionWarning warning;

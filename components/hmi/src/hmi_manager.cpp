@@ -94,6 +94,34 @@ const char* to_string(ArasFunction function) {
   return "?";
 }
 
+const char* to_string(Icon icon) {
+  switch (icon) {
+    case Icon::kOff:
+      return "off";
+    case Icon::kCurveAhead:
+      return "curve_ahead";
+    case Icon::kSpeedLimit:
+      return "speed_limit";
+    case Icon::kFrontalCollision:
+      return "frontal_collision";
+    case Icon::kSystemUnavailable:
+      return "system_unavailable";
+  }
+  return "?";
+}
+
+const char* to_string(Colour colour) {
+  switch (colour) {
+    case Colour::kNone:
+      return "none";
+    case Colour::kOrange:
+      return "orange";
+    case Colour::kRed:
+      return "red";
+  }
+  return "?";
+}
+
 HmiManager::HmiManager(const HmiOptions& options) : options_(options) {
   for (HmiCommand* c : {&command_, &previous_}) {
     c->active.reserve(kFunctionCount);

@@ -30,12 +30,12 @@ HmiSetup load_setup(const runtime::ConfigNode& c, const std::string& name) {
 
 }  // namespace
 
-HmiOptions load_hmi_options(const runtime::ConfigNode& config, double silent_after) {
+HmiOptions load_hmi_options(const runtime::ConfigNode& config, double deadline) {
   HmiOptions o;
   o.rate = config.number("rate", 1.0, 100.0);
   o.check_rate = config.number("check_rate", 10.0, 1000.0);
   o.min_display_time = config.number("min_display_time", 0.0, 10.0);
-  o.silent_after = silent_after;
+  o.silent_after = config.number("silent_after", 0.01, deadline);
 
   const runtime::ConfigNode functions = config.child("functions");
   for (const std::string& key : functions.keys()) {

@@ -37,6 +37,8 @@ const char* to_string(ArasFunction function);
 // The display's icons and colours (idl/hmi.idl).
 enum class Icon { kOff, kCurveAhead, kSpeedLimit, kFrontalCollision, kSystemUnavailable };
 enum class Colour { kNone, kOrange, kRed };
+const char* to_string(Icon icon);      // "off", "curve_ahead", ..., "system_unavailable"
+const char* to_string(Colour colour);  // "none", "orange", "red"
 
 // What one warning level drives. Intensities 0 (off) to 1 (full).
 struct DeviceAction {
@@ -68,16 +70,17 @@ struct HmiOptions {
   double check_rate = 100.0;
   // What is shown stays at least this long unless something more urgent comes [s] 0..10
   double min_display_time = 1.0;
-  // A function without a warning sample for this long is silent, hence unavailable: the
-  // deadline of aras/warning (idl/bus.yaml) [s] > 0
-  double silent_after = 0.3;
+  // A function without a warning sample for this long is silent, hence unavailable: 2.5 of a
+  // 10 Hz function's periods, so that a lost function is shown within 0.3 s [s], at most the
+  // deadline of aras/warning (idl/bus.yaml)
+  double silent_after = 0.25;
   HmiSetup setup;  // the setup chosen (`setup:`) among `setups:`
   std::array<FunctionOptions, kFunctionCount> functions{};
 };
 
-// The keys of config/hmi/hmi.yaml other than `node:`; `silent_after` is the caller's (the
-// bus's deadline). A bad key throws runtime::ConfigError naming file and key.
-HmiOptions load_hmi_options(const runtime::ConfigNode& config, double silent_after);
+// The keys of config/hmi/hmi.yaml other than `node:`; `silent_after` at most `deadline` (the
+// bus's for aras/warning) [s]. A bad key throws runtime::ConfigError naming file and key.
+HmiOptions load_hmi_options(const runtime::ConfigNode& config, double deadline);
 
 // One sample of a function's instance of aras/warning.
 struct FunctionWarning {
