@@ -1,32 +1,59 @@
 #!/usr/bin/env bash
-# The demo, run by `deploy/aras demo` inside a loopback-only network namespace: a rider holds
-# 25 m/s (90 km/h) on a straight towards a 60 m radius curve whose comfortable speed is about
-# 15 m/s. The Curve Warning planner replans every 2.5 m (10 Hz at that speed), warm-started as
-# the node does; the timeline shows the distance to the curve, the minimum of the planned speed,
-# the plan's initial jerk and the warning level, then where the warnings started.
+# The demo, run by `deploy/aras demo` inside a loopback-only network namespace: the whole ARAS
+# chain, every process on its own (config/launch/demo.yaml, started by aras-launch): the ride
+# simulator and the gateway on a udp-multicast CAN bus, fusion, the digital road, the curve
+# warning, the speed alert, the frontal collision warning, the HMI manager and the monitor on the
+# DDS bus, the HMI's commands back to the simulated rider. By default the reactive rider on the
+# S-bends of config/maps/demo_curves.xodr, a 50 km/h village at 800 m and a car ahead slowing for
+# it, the "effective" HMI, in lockstep time. The monitor prints one line per event and a summary,
+# the launcher one line per process (CPU, memory); each process's log is in the log directory.
+#   deploy/aras demo [--scenario FILE] [--hmi acceptance|effective|off]
+#                    [--clock lockstep|fast|real] [--duration S] [--log-dir DIR]
 set -euo pipefail
 
 build_dir="${ARAS_BUILD_DIR:?}"
 root="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")/.." && pwd)"
-plan="$build_dir/components/cw/aras-plan"
-road="$root/config/maps/approach_curve.xodr"
-timeline="$(mktemp)"
-trap 'rm -f "$timeline"' EXIT
+usage="usage: deploy/aras demo [--scenario FILE] [--hmi acceptance|effective|off] [--clock lockstep|fast|real] [--duration S] [--log-dir DIR]"
 
-echo "Curve Warning demo: $road"
-"$build_dir/components/road/aras-road" info --xodr "$road" | sed -n '3,6p'
+scenario="$root/config/scenarios/demo.yaml"
+hmi=effective
+clock=lockstep
+duration=0
+log_dir="$build_dir/demo-logs"
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --scenario) scenario="$(readlink -f "${2:?$usage}")"; shift 2 ;;
+    --hmi) hmi="${2:?$usage}"; shift 2 ;;
+    --clock) clock="${2:?$usage}"; shift 2 ;;
+    --duration) duration="${2:?$usage}"; shift 2 ;;
+    --log-dir) log_dir="${2:?$usage}"; shift 2 ;;
+    -h|--help) echo "$usage"; exit 0 ;;
+    *) echo "deploy/aras demo: unknown option '$1'" >&2; echo "$usage" >&2; exit 2 ;;
+  esac
+done
+case "$clock" in
+  lockstep) node_clock=lockstep ;;
+  fast|real) node_clock=sim ;;
+  *) echo "deploy/aras demo: --clock: lockstep, fast or real, not '$clock'" >&2; exit 2 ;;
+esac
+case "$hmi" in
+  acceptance|effective|off) ;;
+  *) echo "deploy/aras demo: --hmi: acceptance, effective or off, not '$hmi'" >&2; exit 2 ;;
+esac
+[[ -f "$scenario" ]] || { echo "deploy/aras demo: --scenario: no file '$scenario'" >&2; exit 2; }
+# The road node and fusion need the scenario's map.
+map="$(sed -n 's/^road:[[:space:]]*\([^[:space:]#]*\).*/\1/p' "$scenario")"
+[[ "$map" = /* ]] || map="$(dirname "$scenario")/$map"
+
+bins=()
+for dir in "$build_dir"/components/*/ "$build_dir"/gateway/; do bins+=(--bin "$dir"); done
+echo "ARAS demo: $(basename "$scenario"), HMI setup '$hmi', $clock time; logs in $log_dir"
 echo
-echo "rider at 25.0 m/s from s = 100 m, constant speed; plans every 2.5 m:"
-"$plan" --road "$road" --s0 100 --speed 25 --approach 300 --step 2.5 > "$timeline"
-
-# Every 20 m, and every plan where the warning level changes.
-awk 'NR == 1 { print; next }
-     /^[0-9]+ plans:/ { summary = $0; next }
-     { level = $7; if (level != last || NR % 8 == 2) print; last = level }
-     END { print ""; print summary }' "$timeline"
-
+status=0
+"$build_dir/components/launch/aras-launch" "$root/config/launch/demo.yaml" "${bins[@]}" \
+  --log-dir "$log_dir" --set "scenario=$scenario" --set "map=$map" --set "hmi_setup=$hmi" \
+  --set "node_clock=$node_clock" --set "sim_clock=$clock" --set "duration=$duration" || status=$?
 echo
-awk '/^ *[0-9]/ && $7 == "cautionary" && !c { c = 1; printf "CAUTIONARY from s = %s m, %s before the curve start (%.1f s at %s m/s)\n", $1, $3, $3 / $2, $2 }
-     /^ *[0-9]/ && $7 == "imminent" && !i { i = 1; printf "IMMINENT   from s = %s m, %s before the curve start (%.1f s at %s m/s)\n", $1, $3, $3 / $2, $2 }' \
-  "$timeline"
-echo "(the paper: no warning at 180 m, a warning at 60 m, 2.5 s before the curve)"
+echo "the ride (aras-ridesim): $(grep -h '"event":"summary"' "$log_dir/ridesim.log" || echo 'no summary')"
+echo "logs: $log_dir/*.log"
+exit "$status"

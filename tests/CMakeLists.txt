@@ -13,6 +13,9 @@ add_subdirectory(ridesim)
 add_subdirectory(fusion)
 add_subdirectory(hmi)
 add_subdirectory(fcw)
+add_subdirectory(launch)
+add_subdirectory(monitor)
+add_subdirectory(deploy)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
 add_test(NAME style.clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh)

@@ -4,7 +4,7 @@
   warning with fusion in the loop comes within 5 m of where it comes on the truth, and the
   states fusion published on the way match the truth. The CAN frames are in the lockstep marks:
   the fused ride again with a CPU hog gives the same warnings bit for bit;
-- simulated clock (the simulator at 10x), IMU frames gone for 2 s: fusion says UNAVAILABLE (IMU
+- simulated clock (the simulator at twice real time), IMU frames gone for 2 s: fusion says UNAVAILABLE (IMU
   lost) and publishes no state, then recovers once they return;
 - wall clock: the state at the IMU's rate, valid, and how long after its IMU sample it went out.
 
@@ -181,8 +181,11 @@ def test_lost_imu(workdir):
     states = echo("aras/state/vehicle", {})
     nodes = [Process(GATEWAY_ARGS, env=sim_clock), Process([FUSION], env=sim_clock)]
     try:
+        # Twice real time: the simulated clock is judged against the wall's pace, and a loaded
+        # machine must keep up with it for the inputs to be fresh.
         sim = Process([RIDESIM, "--scenario", scenario_without_imu(workdir), "--clock", "fast",
-                       "--can", CAN, "--duration", "11"], name="aras-ridesim")
+                       "--real-time-factor", "2", "--can", CAN, "--duration", "11"],
+                      name="aras-ridesim")
         code = sim.proc.wait(120)
         check(code == 0, "exit %d: %s" % (code, " | ".join(sim.stderr_lines[-3:])))
     finally:

@@ -25,7 +25,8 @@ TEST(Scenarios, EveryShippedRideLoadsAndRidesToItsEnd) {
       sim.advance_to(step * 0.01, frames);
     }
     const std::string& ended = sim.summary().ended;
-    if (scenario.name == "lead_vehicle_braking") {
+    // Without an HMI in the loop the reactive rider never brakes for the car ahead.
+    if (scenario.name == "lead_vehicle_braking" || scenario.name == "demo") {
       EXPECT_EQ(ended.rfind("collided with the lead vehicle", 0), 0u) << ended;
     } else {
       EXPECT_TRUE(ended.rfind("distance reached", 0) == 0 || ended.rfind("end of the road", 0) == 0)

@@ -1,0 +1,46 @@
+# The whole ARAS chain, each process on its own, as on the vehicle: the ride simulator and the
+# gateway meet on a udp-multicast CAN bus; fusion, the digital road, the curve warning, the speed
+# alert, the frontal collision warning and the HMI manager on the DDS bus; the HMI's commands go
+# back through the gateway to the simulated rider. deploy/aras demo runs it with aras-launch;
+# variables are set with `aras-launch config/launch/demo.yaml --set NAME=VALUE`.
+variables:
+  scenario: ${launch_dir}/../scenarios/demo.yaml
+  map: ${launch_dir}/../maps/demo_curves.xodr  # the scenario's road, for fusion and the road node
+  hmi_setup: effective                          # acceptance | effective | off
+  node_clock: lockstep                          # lockstep | sim
+  sim_clock: lockstep                           # lockstep | fast | real (with node_clock sim)
+  duration: "0"                                 # simulated seconds at most, 0: the whole ride
+  can: udp-multicast://239.74.163.20:43200
+  truth: /dev/null                              # the simulator's truth as CSV
+
+environment:
+  ARAS_CLOCK: ${node_clock}
+
+processes:
+  gateway:
+    command: aras-gateway
+    args: [--can, "${can}"]
+  fusion:
+    command: aras-fusion
+    args: [--set, "map=${map}"]
+  road:
+    command: aras-road-node
+    args: [--set, "map=${map}"]
+  cw:
+    command: aras-cw
+  speed_alert:
+    command: aras-speed-alert
+  fcw:
+    command: aras-fcw
+  hmi:
+    command: aras-hmi
+    args: [--set, "setup=${hmi_setup}"]
+  monitor:                  # the timeline on the launcher's stdout, the summary at the end
+    command: aras-monitor
+    output: inherit
+  ridesim:
+    command: aras-ridesim
+    args: [--scenario, "${scenario}", --clock, "${sim_clock}", --can, "${can}",
+           --duration, "${duration}", --truth, "${truth}",
+           --participants, "gateway,fusion,road,cw,speed_alert,fcw,hmi,monitor"]
+    main: true

@@ -1,0 +1,7 @@
+# The README's first command, short: the whole chain on the bus in lockstep.
+add_test(NAME deploy.demo_runs_the_whole_chain
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.py
+                 ${CMAKE_SOURCE_DIR}/deploy/demo.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy.demo_runs_the_whole_chain PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ARAS_DOMAIN_ID=33")
+

@@ -1,0 +1,8 @@
+add_executable(launch_unit_tests launch_file_test.cpp)
+target_link_libraries(launch_unit_tests PRIVATE aras_launch_core GTest::gtest_main aras_warnings)
+gtest_discover_tests(launch_unit_tests PROPERTIES TIMEOUT 60)
+
+add_test(NAME launch.starts_in_order_ends_with_main_and_names_the_dead
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/launcher_test.py
+                 $<TARGET_FILE:aras-launch>)
+set_tests_properties(launch.starts_in_order_ends_with_main_and_names_the_dead PROPERTIES TIMEOUT 120)

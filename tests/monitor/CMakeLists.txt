@@ -1,0 +1,3 @@
+add_executable(monitor_unit_tests ride_log_test.cpp)
+target_link_libraries(monitor_unit_tests PRIVATE aras_monitor_core GTest::gtest_main aras_warnings)
+gtest_discover_tests(monitor_unit_tests PROPERTIES TIMEOUT 60)
