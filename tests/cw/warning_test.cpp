@@ -148,6 +148,7 @@ TEST(CurveWarningLogic, FailedPlansHoldTheLevelThenBecomeUnavailable) {
   plan.t = {0.0, 0.5, 1.0};
   plan.s = {0.0, 30.0, 60.0};
   plan.j_x = {-6.0, -6.0, -6.0};
+  plan.a_x = {-1.0, -2.0, -3.0};  // slowing down for the curve
   RoadAhead road;
   road.distance_to_next_curve = 40.0;  // inside the plan's 60 m
   EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kCautionary);
@@ -190,6 +191,7 @@ TEST(CurveWarningLogic, DegradedPlansAgeOutToUnavailable) {
   CurveWarning warning(WarningOptions{}, 4.0);
   PreviewManoeuvre plan = three_node_plan({25.0, 20.0, 15.0});
   plan.j_x = {-6.0, -6.0, -6.0};
+  plan.a_x = {-1.0, -2.0, -3.0};
   const RoadAhead road = curve_60_m_ahead();
   warning.update(0.0, plan, 25.0, road);
   ASSERT_EQ(warning.update(0.1, plan, 25.0, road).level, WarningLevel::kImminent);
@@ -244,6 +246,25 @@ TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSpeedsAhead) {
   EXPECT_EQ(level_for(23.5), WarningLevel::kCautionary) << "one level per step";
 }
 
+// A preview that only eases the throttle (its acceleration after recommendation_time still >= 0)
+// asks nothing of the rider: however sharp its jerk, no warning.
+TEST(CurveWarningLogic, APreviewThatStillAcceleratesIsNoWarning) {
+  CurveWarning warning(WarningOptions{}, 4.0);
+  PreviewManoeuvre plan;
+  plan.resize(3);
+  plan.status = PlanStatus::kOk;
+  plan.t = {0.0, 0.5, 1.0};
+  plan.s = {0.0, 10.0, 20.0};
+  plan.j_x = {-6.0, -6.0, -6.0};
+  plan.a_x = {1.2, 0.3, 0.1};  // accelerating out of a bend, less so into the next
+  RoadAhead road;
+  road.distance_to_next_curve = 15.0;
+  EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kNone);
+  plan.a_x = {1.2, -0.6, -1.0};
+  EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kCautionary)
+      << "the same jerk into slowing down";
+}
+
 TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {
   WarningOptions options;  // cautionary -3, hysteresis 1, hold 0.5 s
   CurveWarning warning(options, 4.0);
@@ -252,6 +273,7 @@ TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {
   plan.status = PlanStatus::kOk;
   plan.t = {0.0, 1.0};
   plan.s = {0.0, 20.0};
+  plan.a_x = {-1.0, -1.0};  // slowing down for the curve
   RoadAhead road;
   road.distance_to_next_curve = 15.0;
   auto level_at = [&](double now, double jerk) {

@@ -169,6 +169,9 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     d.risk_index = 100.0;
     d.reason = format("the preview must leave the rider's envelope by %.2f within %.1f s", excess,
                       options_.excess_horizon);
+  } else if (d.recommended_accel >= 0.0) {
+    // The preview only eases the throttle (a rider accelerating out of one bend into the next):
+    // the warning is to slow down, and there is nothing to slow down for.
   } else {
     d.level = filter_.classify(d.initial_jerk, current);
     if (d.level != WarningLevel::kNone) {
