@@ -5,3 +5,9 @@ add_test(NAME deploy.demo_runs_the_whole_chain
 set_tests_properties(deploy.demo_runs_the_whole_chain PROPERTIES TIMEOUT 600
                      ENVIRONMENT "ARAS_DOMAIN_ID=33")
 
+# The whole chain on the shipped scenarios: each function fires where it must and only there.
+add_test(NAME deploy.chain_warns_where_each_function_must
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/chain_test.py
+                 $<TARGET_FILE:aras-launch> ${CMAKE_BINARY_DIR} ${ARAS_SOURCE_CONFIG_DIR})
+set_tests_properties(deploy.chain_warns_where_each_function_must PROPERTIES TIMEOUT 1200
+                     ENVIRONMENT "ARAS_DOMAIN_ID=35")
