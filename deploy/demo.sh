@@ -8,18 +8,19 @@
 # it, the "effective" HMI, in lockstep time. The monitor prints one line per event and a summary,
 # the launcher one line per process (CPU, memory); each process's log is in the log directory.
 #   deploy/aras demo [--scenario FILE] [--hmi acceptance|effective|off]
-#                    [--clock lockstep|fast|real] [--duration S] [--log-dir DIR]
+#                    [--clock lockstep|fast|real] [--duration S] [--log-dir DIR] [--can URL]
 set -euo pipefail
 
 build_dir="${ARAS_BUILD_DIR:?}"
 root="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")/.." && pwd)"
-usage="usage: deploy/aras demo [--scenario FILE] [--hmi acceptance|effective|off] [--clock lockstep|fast|real] [--duration S] [--log-dir DIR]"
+usage="usage: deploy/aras demo [--scenario FILE] [--hmi acceptance|effective|off] [--clock lockstep|fast|real] [--duration S] [--log-dir DIR] [--can URL]"
 
 scenario="$root/config/scenarios/demo.yaml"
 hmi=effective
 clock=lockstep
 duration=0
 log_dir="$build_dir/demo-logs"
+can=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scenario) scenario="$(readlink -f "${2:?$usage}")"; shift 2 ;;
@@ -27,6 +28,7 @@ while [[ $# -gt 0 ]]; do
     --clock) clock="${2:?$usage}"; shift 2 ;;
     --duration) duration="${2:?$usage}"; shift 2 ;;
     --log-dir) log_dir="${2:?$usage}"; shift 2 ;;
+    --can) can="${2:?$usage}"; shift 2 ;;  # the simulated CAN bus (one per concurrent run)
     -h|--help) echo "$usage"; exit 0 ;;
     *) echo "deploy/aras demo: unknown option '$1'" >&2; echo "$usage" >&2; exit 2 ;;
   esac
@@ -52,7 +54,8 @@ echo
 status=0
 "$build_dir/components/launch/aras-launch" "$root/config/launch/demo.yaml" "${bins[@]}" \
   --log-dir "$log_dir" --set "scenario=$scenario" --set "map=$map" --set "hmi_setup=$hmi" \
-  --set "node_clock=$node_clock" --set "sim_clock=$clock" --set "duration=$duration" || status=$?
+  --set "node_clock=$node_clock" --set "sim_clock=$clock" --set "duration=$duration" \
+  ${can:+--set "can=$can"} || status=$?
 echo
 echo "the ride (aras-ridesim): $(grep -h '"event":"summary"' "$log_dir/ridesim.log" || echo 'no summary')"
 echo "logs: $log_dir/*.log"

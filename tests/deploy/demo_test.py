@@ -19,7 +19,10 @@ DEMO, BUILD = sys.argv[1:3]
 
 def main():
     with tempfile.TemporaryDirectory() as logs:
-        result = subprocess.run([DEMO, "--duration", "40", "--log-dir", logs], capture_output=True,
+        # A CAN bus of its own: the chain test may ride at the same time.
+        result = subprocess.run([DEMO, "--duration", "40", "--log-dir", logs,
+                                 "--can", "udp-multicast://239.74.163.22:43202"],
+                                capture_output=True,
                                 text=True, timeout=600, preexec_fn=die_with_parent,
                                 env=dict(os.environ, ARAS_BUILD_DIR=BUILD))
         out = result.stdout
