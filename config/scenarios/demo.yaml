@@ -9,4 +9,4 @@ hmi: true
 friction: 1.0
 seed: 21
 lead: {gap: 200.0, speed: 22.0, brake_at: 25.0, braking: 3.0, brake_to: 10.0}
-end: {end_of_road: true}
+end: {distance: 1120}  # before the road ends, where the car ahead parks
