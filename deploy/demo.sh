@@ -7,7 +7,8 @@
 # rider on the S-bends of config/maps/demo_curves.xodr, a 50 km/h village at 800 m and a car ahead
 # slowing for it, the "effective" HMI, in lockstep time. The monitor prints one line per event and a summary,
 # the launcher one line per process (CPU, memory); each process's log and the recorder's MCAP file
-# (ride.mcap) are in the log directory.
+# (ride.mcap) are in the log directory, and aras-eval's report and figures of the ride in its
+# eval/ directory.
 #   deploy/aras demo [--scenario FILE] [--rider NAME|FILE] [--hmi acceptance|effective|off]
 #                    [--clock lockstep|fast|real] [--duration S] [--log-dir DIR] [--can URL]
 set -euo pipefail
@@ -74,4 +75,10 @@ status=0
 echo
 echo "the ride (aras-ridesim): $(grep -h '"event":"summary"' "$log_dir/ridesim.log" || echo 'no summary')"
 echo "logs: $log_dir/*.log; the recording (MCAP, opens in Foxglove): $log_dir/ride.mcap"
+# The ride's evaluation: the report, its tables and Figs. 6, 7 and 10 (aras-eval).
+if [[ -f "$log_dir/ride.mcap" ]]; then
+  echo
+  "$build_dir/components/eval/aras-eval" "$log_dir/ride.mcap" --output "$log_dir/eval" ||
+    status=$?
+fi
 exit "$status"

@@ -18,6 +18,7 @@ add_subdirectory(monitor)
 add_subdirectory(mcap)
 add_subdirectory(record)
 add_subdirectory(replay)
+add_subdirectory(eval)
 add_subdirectory(deploy)
 
 # The build's own hygiene: formatting, and a package list complete for a bare machine.
