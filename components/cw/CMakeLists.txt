@@ -1,11 +1,16 @@
 # Core: OCP, Ipopt solver, warning logic, the planning step, options. No DDS.
-add_library(aras_cw_core STATIC src/preview_nlp.cpp src/preview_planner.cpp src/curve_warning.cpp
+add_library(aras_cw_core STATIC src/ocp.cpp src/stage_derivatives.cpp src/preview_nlp.cpp
+                               src/structured_ipm.cpp src/symmetric_indefinite.cpp
+                               src/preview_planner.cpp
+                               src/curve_warning.cpp
                                src/curve_warning_function.cpp src/options.cpp
                                src/own_stack_worker.cpp)
 target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(LAPACK REQUIRED)  # the structured interior point's small indefinite blocks
 target_link_libraries(aras_cw_core PUBLIC aras_config aras_vehicle aras_warning_filter
-                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT Threads::Threads)
+                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT Threads::Threads
+                                           LAPACK::LAPACK)
 target_link_libraries(aras_cw_core PRIVATE aras_warnings)
 
 # The node: IDL <-> core conversion and wiring only.

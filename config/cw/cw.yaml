@@ -8,6 +8,9 @@ node:
 rider_profile: normal
 
 planner:
+  # ipopt: the reference (Ipopt + MUMPS); fast: the structured interior point of the cw core, the
+  # same OCP at a cost linear in the nodes, Ipopt its fallback when it fails.
+  solver: ipopt
   rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]
   nodes: 101                # collocation nodes [-] >= 101
   # The horizon is max(min_horizon, horizon_time of travel): a comfortable stop and a curve's

@@ -37,8 +37,9 @@ std::vector<RecordedStep> record_approach() {
   return steps;
 }
 
-void replay(benchmark::State& bench, bool warm) {
-  const CwOptions options = testing::shipped_options();
+void replay(benchmark::State& bench, bool warm, OcpSolverKind solver) {
+  CwOptions options = testing::shipped_options();
+  options.planner.solver = solver;
   const auto steps = record_approach();
   std::vector<double> times;
   std::vector<double> iterations;
@@ -76,11 +77,23 @@ void replay(benchmark::State& bench, bool warm) {
   bench.counters["nodes"] = options.planner.nodes;
 }
 
-void BM_ColdSolveOverApproach(benchmark::State& bench) { replay(bench, false); }
-void BM_WarmSolveOverApproach(benchmark::State& bench) { replay(bench, true); }
+void BM_ColdSolveOverApproach(benchmark::State& bench) {
+  replay(bench, false, OcpSolverKind::kIpopt);
+}
+void BM_WarmSolveOverApproach(benchmark::State& bench) {
+  replay(bench, true, OcpSolverKind::kIpopt);
+}
+void BM_FastColdSolveOverApproach(benchmark::State& bench) {
+  replay(bench, false, OcpSolverKind::kFast);
+}
+void BM_FastWarmSolveOverApproach(benchmark::State& bench) {
+  replay(bench, true, OcpSolverKind::kFast);
+}
 
 BENCHMARK(BM_ColdSolveOverApproach)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WarmSolveOverApproach)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastColdSolveOverApproach)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastWarmSolveOverApproach)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aras::cw

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "aras/cw/preview_planner.hpp"
 #include "shipped_options.hpp"
@@ -29,9 +30,21 @@ using vehicle::kYawJerk;
 using vehicle::kYawRate;
 using vehicle::VehicleParameters;
 
-class Planner : public ::testing::Test {
+// Every test runs with each solver: Ipopt, and the structured interior point, which must solve
+// on its own (its plans are not Ipopt's fallback).
+class Planner : public ::testing::TestWithParam<OcpSolverKind> {
  protected:
-  CwOptions options_ = testing::untimed_options();
+  static CwOptions with_solver(OcpSolverKind solver) {
+    CwOptions options = testing::untimed_options();
+    options.planner.solver = solver;
+    return options;
+  }
+  // A converged plan of the solver under test.
+  static void expect_own(const PreviewManoeuvre& plan) {
+    EXPECT_STREQ(plan.solved_by, GetParam() == OcpSolverKind::kFast ? "fast" : "ipopt");
+  }
+
+  CwOptions options_ = with_solver(GetParam());
   PreviewPlanner planner_{options_.planner, options_.vehicle, options_.rider, options_.friction};
 
   static VehicleState cruising(double speed, double accel = 0.0) {
@@ -89,6 +102,7 @@ std::array<double, kNodeStates> integrate_interval(const VehicleParameters& vehi
 
 void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
   ASSERT_EQ(p.status, PlanStatus::kOk);
+  EXPECT_STREQ(p.solved_by, o.planner.solver == OcpSolverKind::kFast ? "fast" : "ipopt");
   ASSERT_GE(p.size(), 101u);
   const double margin = o.planner.lane_margin;
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -135,7 +149,7 @@ void expect_plan_is_consistent(const PreviewManoeuvre& p, const CwOptions& o) {
   EXPECT_NEAR(p.alpha[last], 0.0, 1e-6);
 }
 
-TEST_F(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
+TEST_P(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
   SyntheticRoad road;
   road.curves.push_back(Curve{60.0, 60.0, 80.0, 25.0});
   road.curves.push_back(Curve{230.0, -40.0, 40.0, 20.0});
@@ -151,12 +165,13 @@ TEST_F(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
   }
 }
 
-TEST_F(Planner, ApexSpeedIsTheComfortableCorneringSpeed) {
+TEST_P(Planner, ApexSpeedIsTheComfortableCorneringSpeed) {
   SyntheticRoad road;
   const double radius = 60.0;
   road.curves.push_back(Curve{40.0, radius, 200.0, 20.0});
   const auto& plan = planner_.plan(cruising(14.0), road.ahead(0.0));
   ASSERT_EQ(plan.status, PlanStatus::kOk);
+  expect_own(plan);
   // Speed and lateral acceleration 60 m into the arc.
   std::size_t mid = 0;
   while (plan.s[mid] < 120.0) ++mid;
@@ -171,12 +186,13 @@ TEST_F(Planner, ApexSpeedIsTheComfortableCorneringSpeed) {
 
 // (d) of the warning behaviours, Fig. 6: with a positive initial a_x before a curve the preview
 // speed first rises, reaches its minimum inside the curve and rises again at the exit.
-TEST_F(Planner, PositiveInitialAccelerationGivesThePapersSpeedShape) {
+TEST_P(Planner, PositiveInitialAccelerationGivesThePapersSpeedShape) {
   SyntheticRoad road;
   const Curve curve{60.0, 30.0, 30.0, 15.0};
   road.curves.push_back(curve);
   const auto& plan = planner_.plan(cruising(16.0, 1.5), road.ahead(0.0));
   ASSERT_EQ(plan.status, PlanStatus::kOk);
+  expect_own(plan);
   EXPECT_GT(plan.u[3], plan.u[0]) << "speed first rises";
   const auto lowest = std::min_element(plan.u.begin(), plan.u.end()) - plan.u.begin();
   const double s_min = plan.s[static_cast<std::size_t>(lowest)];
@@ -185,7 +201,7 @@ TEST_F(Planner, PositiveInitialAccelerationGivesThePapersSpeedShape) {
   EXPECT_GT(plan.u.back(), plan.u[static_cast<std::size_t>(lowest)] + 0.5) << "rises at the exit";
 }
 
-TEST_F(Planner, OvertimeGivesTheLastPlanShiftedAndDegraded) {
+TEST_P(Planner, OvertimeGivesTheLastPlanShiftedAndDegraded) {
   SyntheticRoad road;
   road.curves.push_back(Curve{120.0, 50.0, 40.0, 20.0});
   const PreviewManoeuvre first = planner_.plan(cruising(20.0), road.ahead(0.0));
@@ -209,7 +225,7 @@ TEST_F(Planner, OvertimeGivesTheLastPlanShiftedAndDegraded) {
       << "no previous plan to fall back on";
 }
 
-TEST_F(Planner, WarmStartNeedsFewerIterationsThanACold) {
+TEST_P(Planner, WarmStartNeedsFewerIterationsThanACold) {
   SyntheticRoad road;
   road.curves.push_back(Curve{150.0, 50.0, 40.0, 20.0});
   ASSERT_EQ(planner_.plan(cruising(20.0), road.ahead(0.0)).status, PlanStatus::kOk);
@@ -220,7 +236,7 @@ TEST_F(Planner, WarmStartNeedsFewerIterationsThanACold) {
 }
 
 // A road ahead matched 10 m back (an older state) plans like one matched where the vehicle is.
-TEST_F(Planner, RoadAheadOffsetSkipsTheDistanceAlreadyRidden) {
+TEST_P(Planner, RoadAheadOffsetSkipsTheDistanceAlreadyRidden) {
   SyntheticRoad road;
   road.curves.push_back(Curve{100.0, 50.0, 40.0, 20.0});
   RoadAhead late = road.ahead(40.0);
@@ -237,9 +253,41 @@ TEST_F(Planner, RoadAheadOffsetSkipsTheDistanceAlreadyRidden) {
   }
 }
 
-TEST_F(Planner, TooShortARoadAheadFails) {
+TEST_P(Planner, TooShortARoadAheadFails) {
   SyntheticRoad road;
   EXPECT_EQ(planner_.plan(cruising(20.0), road.ahead(0.0, 30.0)).status, PlanStatus::kFailed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, Planner,
+                         ::testing::Values(OcpSolverKind::kIpopt, OcpSolverKind::kFast),
+                         [](const ::testing::TestParamInfo<OcpSolverKind>& solver) {
+                           return solver.param == OcpSolverKind::kFast ? "Fast" : "Ipopt";
+                         });
+
+// The structured interior point and Ipopt, each warm-started along an approach at 25 m/s to a
+// 50 m curve (the benchmark's, 300 m to 30 m before it): the same optimum, plan after plan.
+TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
+  CwOptions ipopt = testing::untimed_options();
+  CwOptions fast = ipopt;
+  fast.planner.solver = OcpSolverKind::kFast;
+  PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);
+  PreviewPlanner planner(fast.planner, fast.vehicle, fast.rider, fast.friction);
+  SyntheticRoad road;
+  road.curves.push_back(Curve{300.0, 50.0, 60.0, 20.0});
+  VehicleState state;
+  state.speed = 25.0;
+  int own = 0, plans = 0;
+  for (double s = 0.0; s <= 270.0; s += 2.5, ++plans) {
+    const PreviewManoeuvre expected = reference.plan(state, road.ahead(s));
+    const PreviewManoeuvre& plan = planner.plan(state, road.ahead(s));
+    ASSERT_EQ(expected.status, PlanStatus::kOk) << s;
+    ASSERT_EQ(plan.status, PlanStatus::kOk) << s;
+    own += std::string(plan.solved_by) == "fast";
+    EXPECT_NEAR(plan.cost, expected.cost, 0.01 * std::abs(expected.cost)) << "at s = " << s;
+    for (std::size_t k = 0; k < plan.size(); ++k)
+      ASSERT_NEAR(plan.u[k], expected.u[k], 0.1) << "speed at node " << k << ", s = " << s;
+  }
+  EXPECT_GE(own, plans - 1) << "the fast solver solved on its own";
 }
 
 }  // namespace

@@ -1,95 +1,21 @@
 #include "preview_nlp.hpp"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <unsupported/Eigen/AutoDiff>
 
 namespace aras::cw::detail {
 
 namespace {
 
-using Gradient = Eigen::Matrix<double, kNodeVariables, 1>;
-using Ad1 = Eigen::AutoDiffScalar<Gradient>;
-using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1, kNodeVariables, 1>>;
-
 constexpr double kInfinity = 2e19;  // Ipopt's default nlp_upper_bound_inf is 1e19
 
-// A defect row depends on its own state through the identity term as well.
-bool in_defect_row(const StageSparsity& sparsity, int state, int variable) {
-  return state == variable || sparsity.jacobian[kOutDynamics + state][variable];
-}
-
 }  // namespace
-
-struct SecondOrderNode {
-  Ad2 z[kNodeVariables];
-  Ad2 out[kStageOutputs];
-};
-
-StageSparsity::StageSparsity(const StageParameters& stage) {
-  // Random points inside the variables' working range, with curvature, away from kinks.
-  std::uint32_t seed = 12345u;
-  auto random = [&seed](double lo, double hi) {
-    seed = seed * 1664525u + 1013904223u;
-    return lo + (hi - lo) * static_cast<double>(seed >> 8) / static_cast<double>(1u << 24);
-  };
-  const auto work = std::make_unique<SecondOrderNode>();
-  Ad2* z = work->z;
-  Ad2* out = work->out;
-  for (int trial = 0; trial < 4; ++trial) {
-    for (int j = 0; j < kNodeVariables; ++j) {
-      const double value = j == kSpeed ? random(5.0, 30.0) : random(0.1, 0.9);
-      z[j].value() = Ad1(value, kNodeVariables, j);
-      z[j].derivatives().setConstant(Ad1(0.0));
-      z[j].derivatives()(j) = Ad1(1.0);
-    }
-    stage_outputs(stage, z, random(0.005, 0.02), out);
-    for (int o = 0; o < kStageOutputs; ++o) {
-      for (int i = 0; i < kNodeVariables; ++i) {
-        if (out[o].derivatives()(i).value() != 0.0) jacobian[o][i] = true;
-        for (int j = 0; j <= i; ++j) {
-          if (out[o].derivatives()(i).derivatives()(j) != 0.0) hessian[i][j] = true;
-        }
-      }
-    }
-  }
-  // The soft initial roll and roll rate add to these diagonal entries at node 0.
-  hessian[kRoll][kRoll] = hessian[kRollRate][kRollRate] = true;
-  for (int i = 0; i < kNodeStates; ++i) {
-    for (int j = 0; j < kNodeVariables; ++j) defect_row_nonzeros[i] += in_defect_row(*this, i, j);
-  }
-  for (const int row : kTerminalRows) {
-    for (int j = 0; j < kNodeVariables; ++j) terminal_nonzeros += jacobian[kOutDynamics + row][j];
-  }
-  for (int c = 0; c < kPathConstraints; ++c) {
-    for (int j = 0; j < kNodeVariables; ++j) path_row_nonzeros[c] += jacobian[kOutEnvelope + c][j];
-  }
-  for (int i = 0; i < kNodeVariables; ++i) {
-    for (int j = 0; j <= i; ++j) hessian_nonzeros += hessian[i][j];
-  }
-}
-
-NlpDimensions::NlpDimensions(int node_count, const StageSparsity& sparsity)
-    : nodes(node_count),
-      variables(kNodeVariables * node_count),
-      constraints(kNodeStates * (node_count - 1) + kPathConstraints * node_count +
-                  kTerminalConstraints),
-      hessian_nonzeros(sparsity.hessian_nonzeros * node_count) {
-  int per_interval = 0;
-  for (const int row : sparsity.defect_row_nonzeros) per_interval += 2 * row;
-  int per_node = 0;
-  for (const int row : sparsity.path_row_nonzeros) per_node += row;
-  jacobian_nonzeros =
-      per_interval * (node_count - 1) + per_node * node_count + sparsity.terminal_nonzeros;
-}
 
 PreviewNlp::PreviewNlp(int node_count, const StageParameters& stage)
     : sparsity_(stage),
       dims_(node_count, sparsity_),
       stage_values_(static_cast<std::size_t>(dims_.nodes * kStageOutputs)),
-      stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)),
-      second_order_(std::make_unique<SecondOrderNode>()) {
+      stage_jacobians_(static_cast<std::size_t>(dims_.nodes * kStageOutputs * kNodeVariables)) {
   data_.kappa.resize(static_cast<std::size_t>(dims_.nodes));
   data_.lane_left.resize(static_cast<std::size_t>(dims_.nodes));
   data_.lane_right.resize(static_cast<std::size_t>(dims_.nodes));
@@ -154,20 +80,11 @@ bool PreviewNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* 
 }
 
 void PreviewNlp::evaluate_stages(const double* x) {
-  Ad1 z[kNodeVariables];
-  Ad1 out[kStageOutputs];
   for (int k = 0; k < dims_.nodes; ++k) {
-    const double* zk = x + k * kNodeVariables;
-    for (int j = 0; j < kNodeVariables; ++j) z[j] = Ad1(zk[j], kNodeVariables, j);
-    stage_outputs(*data_.stage, z, data_.kappa[static_cast<std::size_t>(k)], out);
-    double* values = stage_values_.data() + k * kStageOutputs;
-    double* jacobian = stage_jacobians_.data() + k * kStageOutputs * kNodeVariables;
-    for (int o = 0; o < kStageOutputs; ++o) {
-      values[o] = out[o].value();
-      for (int j = 0; j < kNodeVariables; ++j) {
-        jacobian[o * kNodeVariables + j] = out[o].derivatives()(j);
-      }
-    }
+    stage_first_order(*data_.stage, x + k * kNodeVariables,
+                      data_.kappa[static_cast<std::size_t>(k)],
+                      stage_values_.data() + k * kStageOutputs,
+                      stage_jacobians_.data() + k * kStageOutputs * kNodeVariables);
   }
 }
 
@@ -232,7 +149,7 @@ bool PreviewNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ip
       for (int i = 0; i < kNodeStates; ++i) {
         for (int node = k; node <= k + 1; ++node) {
           for (int j = 0; j < kNodeVariables; ++j) {
-            if (!in_defect_row(sparsity_, i, j)) continue;
+            if (!sparsity_.in_defect_row(i, j)) continue;
             iRow[e] = k * kNodeStates + i;
             jCol[e++] = node * kNodeVariables + j;
           }
@@ -265,12 +182,12 @@ bool PreviewNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ip
     const double* j1 = j0 + kStageOutputs * kNodeVariables;
     for (int i = 0; i < kNodeStates; ++i) {
       for (int j = 0; j < kNodeVariables; ++j) {
-        if (in_defect_row(sparsity_, i, j)) {
+        if (sparsity_.in_defect_row(i, j)) {
           values[e++] = (i == j ? -1.0 : 0.0) - half * j0[i * kNodeVariables + j];
         }
       }
       for (int j = 0; j < kNodeVariables; ++j) {
-        if (in_defect_row(sparsity_, i, j)) {
+        if (sparsity_.in_defect_row(i, j)) {
           values[e++] = (i == j ? 1.0 : 0.0) - half * j1[i * kNodeVariables + j];
         }
       }
@@ -314,8 +231,7 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
   const double half = 0.5 * data_.ds;
   const int defects = path_offset();
   double weights[kStageOutputs];
-  Ad2* z = second_order_->z;
-  Ad2* out = second_order_->out;
+  double hessian[kNodeVariables * kNodeVariables];
   int e = 0;
   for (int k = 0; k < dims_.nodes; ++k) {
     // The node's share of the Lagrangian: its cost, the two defects it enters, its path rows.
@@ -336,22 +252,12 @@ bool PreviewNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numbe
       }
     }
 
-    const double* zk = x + k * kNodeVariables;
-    for (int j = 0; j < kNodeVariables; ++j) {
-      z[j].value() = Ad1(zk[j], kNodeVariables, j);
-      z[j].derivatives().setConstant(Ad1(0.0));
-      z[j].derivatives()(j) = Ad1(1.0);
-    }
-    stage_outputs(*data_.stage, z, data_.kappa[static_cast<std::size_t>(k)], out);
-    Ad2 lagrangian(0.0);
-    lagrangian.derivatives().setConstant(Ad1(0.0));
-    for (int o = 0; o < kStageOutputs; ++o) {
-      if (weights[o] != 0.0) lagrangian += weights[o] * out[o];
-    }
+    stage_hessian_.evaluate(*data_.stage, x + k * kNodeVariables,
+                            data_.kappa[static_cast<std::size_t>(k)], weights, hessian);
     for (int i = 0; i < kNodeVariables; ++i) {
       for (int j = 0; j <= i; ++j) {
         if (!sparsity_.hessian[i][j]) continue;
-        double value = lagrangian.derivatives()(i).derivatives()(j);
+        double value = hessian[i * kNodeVariables + j];
         if (k == 0 && i == j && i == kRoll) value += 2.0 * obj_factor * data_.roll_weight;
         if (k == 0 && i == j && i == kRollRate) value += 2.0 * obj_factor * data_.roll_rate_weight;
         values[e++] = value;

@@ -10,6 +10,7 @@
 
 #include "own_stack_worker.hpp"
 #include "preview_nlp.hpp"
+#include "structured_ipm.hpp"
 
 namespace aras::cw {
 
@@ -51,6 +52,8 @@ struct PreviewPlanner::Impl {
   Ipopt::SmartPtr<detail::PreviewNlp> nlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> cold_app;  // from a guess: adaptive barrier
   Ipopt::SmartPtr<Ipopt::IpoptApplication> warm_app;  // from the shifted plan: warm start
+  std::unique_ptr<detail::StructuredIpm> ipm_solver;  // the fast solver, when chosen
+  NlpPoint start;          // a fast solve's starting point, for Ipopt when it falls back
   bool cold_used = false;  // each app has seen the problem once: ReOptimize from then on
   bool warm_used = false;
 
@@ -92,6 +95,10 @@ struct PreviewPlanner::Impl {
     // update, initialisation) are read when it is built, not on ReOptimizeTNLP.
     cold_app = make_application(options, false);
     warm_app = make_application(options, true);
+    if (options.solver != OcpSolverKind::kIpopt) {
+      ipm_solver = std::make_unique<detail::StructuredIpm>(nlp->dims(), stage);
+      start = nlp->point();
+    }
   }
 
   static Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const PlannerOptions& options,
@@ -128,12 +135,15 @@ struct PreviewPlanner::Impl {
   void comfortable_profile(const RoadAhead& road) {
     const auto& rider = stage.rider;
     comfortable.resize(road.kappa.size());
-    double next = std::numeric_limits<double>::infinity();
+    // Capped at the planner's top speed: an infinite sample would interpolate to NaN (inf - inf)
+    // and make a NaN bound of the terminal speed.
+    double next = options.max_speed;
     for (std::size_t i = road.kappa.size(); i-- > 0;) {
       const double curvature = std::abs(road.kappa[i]);
-      const double corner = curvature > 1e-6
-                                ? std::sqrt(options.envelope_use * rider.ay_max / curvature)
-                                : std::numeric_limits<double>::infinity();
+      const double corner =
+          curvature > 1e-6 ? std::min(options.max_speed,
+                                      std::sqrt(options.envelope_use * rider.ay_max / curvature))
+                           : options.max_speed;
       next = std::min(corner, std::sqrt(next * next + 2.0 * rider.ax_brake_max * road.spacing));
       comfortable[i] = next;
     }
@@ -339,6 +349,7 @@ struct PreviewPlanner::Impl {
     const auto started = std::chrono::steady_clock::now();
     result.iterations = 0;
     result.failure = "";
+    result.solved_by = "";
     const double wanted = wanted_horizon(state.speed);
     const double horizon = std::min(wanted, road.length());
     if (road.kappa.size() < 2 || horizon < 0.5 * wanted ||
@@ -363,26 +374,35 @@ struct PreviewPlanner::Impl {
       cold_start(state, road, ds);
     }
 
-    nlp->reset_solution();
     const double cap = warm_start ? options.max_solve_time : options.max_cold_solve_time;
-    nlp->set_deadline(std::isfinite(cap)
-                          ? started +
-                                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(cap))
-                          : std::chrono::steady_clock::time_point::max());
-    Ipopt::IpoptApplication& app = warm_start ? *warm_app : *cold_app;
-    bool& used = warm_start ? warm_used : cold_used;
-    const Ipopt::SmartPtr<Ipopt::TNLP> problem(GetRawPtr(nlp));
-    const Ipopt::ApplicationReturnStatus status =
-        used ? app.ReOptimizeTNLP(problem) : app.OptimizeTNLP(problem);
-    used = true;
-    if (auto stats = app.Statistics(); IsValid(stats)) result.iterations = stats->IterationCount();
-
-    const bool converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
-                                                     status == Ipopt::Solved_To_Acceptable_Level);
+    const auto deadline =
+        std::isfinite(cap)
+            ? started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(cap))
+            : std::chrono::steady_clock::time_point::max();
+    Solve solve;
+    const char* solver = "ipopt";
+    if (options.solver == OcpSolverKind::kFast) {
+      start = nlp->point();
+      solve = solve_structured(warm_start, deadline);
+      solver = "fast";
+      // Ipopt is the fallback of a fast solve that fails, from the same start, in the time left.
+      if (!solve.converged && !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
+        nlp->point() = start;
+        const int fast_iterations = solve.iterations;
+        solve = solve_ipopt(warm_start, deadline);
+        solve.iterations += fast_iterations;
+        solver = "fast, then ipopt";
+      }
+    } else {
+      solve = solve_ipopt(warm_start, deadline);
+    }
+    result.iterations = solve.iterations;
+    const bool converged = solve.converged;
+    result.solved_by = converged ? solver : "";
     unconverged_in_a_row = converged ? 0 : unconverged_in_a_row + 1;
-    if (!converged) result.failure = failure_text(status);
-    if (converged || nlp->iterate_usable()) {
+    if (!converged) result.failure = solve.failure;
+    if (converged || solve.usable) {
       // Copy-assigned, so the points' vectors keep their capacity: no allocation per plan.
       warm.point = nlp->point();
       warm.s0 = road.s;
@@ -406,6 +426,49 @@ struct PreviewPlanner::Impl {
     }
     result.solve_time = seconds_since(started);
     return result;
+  }
+
+  // What one solver made of the problem in nlp: point() holds the result when usable.
+  struct Solve {
+    bool converged = false;  // the solution
+    bool usable = false;     // a capped solve's finite iterate: a start, not a plan
+    int iterations = 0;
+    const char* failure = "";
+  };
+
+  Solve solve_ipopt(bool warm_start, std::chrono::steady_clock::time_point deadline) {
+    nlp->reset_solution();
+    nlp->set_deadline(deadline);
+    Ipopt::IpoptApplication& app = warm_start ? *warm_app : *cold_app;
+    bool& used = warm_start ? warm_used : cold_used;
+    const Ipopt::SmartPtr<Ipopt::TNLP> problem(GetRawPtr(nlp));
+    const Ipopt::ApplicationReturnStatus status =
+        used ? app.ReOptimizeTNLP(problem) : app.OptimizeTNLP(problem);
+    used = true;
+    Solve solve;
+    if (auto stats = app.Statistics(); IsValid(stats)) solve.iterations = stats->IterationCount();
+    solve.converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
+                                                status == Ipopt::Solved_To_Acceptable_Level);
+    solve.usable = nlp->iterate_usable();
+    if (!solve.converged) solve.failure = failure_text(status);
+    return solve;
+  }
+
+  Solve solve_structured(bool warm_start, std::chrono::steady_clock::time_point deadline) {
+    detail::IpmSettings settings;
+    settings.tolerance = options.tolerance;
+    settings.max_iterations = options.max_iterations;
+    // As Ipopt's two applications: a small barrier from the shifted plan, a large one from a guess.
+    settings.mu_init = warm_start ? 1e-5 : 0.1;
+    settings.bound_push = warm_start ? 1e-6 : 1e-2;
+    settings.deadline = deadline;
+    const detail::IpmReport report = ipm_solver->solve(nlp->data(), nlp->point(), settings);
+    Solve solve;
+    solve.iterations = report.iterations;
+    solve.converged = report.outcome == detail::IpmOutcome::kConverged;
+    solve.usable = report.outcome == detail::IpmOutcome::kCapped;
+    solve.failure = report.failure;
+    return solve;
   }
 
   static const char* failure_text(Ipopt::ApplicationReturnStatus status) {

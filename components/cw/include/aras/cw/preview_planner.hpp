@@ -16,8 +16,14 @@ namespace aras::cw {
 // The yaw rate bound of every node [rad/s].
 inline constexpr double kMaxYawRate = 1.5;
 
+// Which solver plans. Ipopt is the reference; the structured interior point (`fast`) solves the
+// same OCP with a cost per iteration linear in the node count, and falls back to Ipopt when it
+// fails.
+enum class OcpSolverKind { kIpopt, kFast };
+
 struct PlannerOptions {
-  int nodes = 101;  // collocation nodes, N + 1, >= 101 [-]
+  OcpSolverKind solver = OcpSolverKind::kIpopt;  // [-]
+  int nodes = 101;                               // collocation nodes, N + 1, >= 101 [-]
   // The horizon: max(min_horizon, horizon_time of travel), long enough that a comfortable stop
   // and the entry of a curve beyond it fit, but no longer than max_step_time of travel per step
   // (the roll mode is unstable, and its collocation oscillates on longer steps), and no longer

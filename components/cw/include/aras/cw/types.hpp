@@ -51,8 +51,11 @@ struct PreviewManoeuvre {
   PlanStatus status = PlanStatus::kFailed;
   // Why the solve did not converge (a degraded or failed plan), empty when it did [-].
   const char* failure = "";
-  double solve_time = 0.0;        // wall time of the solve [s]
-  int iterations = 0;             // solver iterations [-]
+  double solve_time = 0.0;  // wall time of the solve [s]
+  int iterations = 0;       // solver iterations, of every solver tried [-]
+  // Which solver's solution it is: "ipopt", "fast", or "ipopt" after the fast one failed
+  // ("fast, then ipopt"); empty when none converged [-].
+  const char* solved_by = "";
   double cost = 0.0;              // objective [s]-equivalent [-]
   std::vector<double> s;          // arc length along the lane centre, s[0] = plan start [m]
   std::vector<double> t;          // time from the plan start [s]
