@@ -5,7 +5,8 @@ Foxglove's IDL parser and CDR reader:
   the count the recorder reports, and every aras/sim/truth sample decoded from the file with its
   schema's IDL gives the values the simulator wrote into its truth CSV at that step, its header
   stamp as the publish time;
-- in wall time the recorder killed with SIGKILL leaves a file that streams up to its last chunk,
+- in wall time (log times in Unix time) the recorder killed with SIGKILL leaves a file that
+  streams up to its last chunk,
   and `aras-record --recover` rewrites it with a summary the indexed reader takes, every message
   streamed before still in it.
 
@@ -140,6 +141,9 @@ def killed_recording(workdir, checker):
     code, out = node(checker, recovered)
     report = json.loads(out)
     check(code == 0, "the recovered file: %s" % report.get("error"))
+    # Wall clock: log times are Unix time (a viewer shows the ride's date), within this run.
+    start = int(report["statistics"]["messageStartTime"])
+    check(abs(start - time.time_ns()) < 600e9, "log time %d is not Unix time now" % start)
     check(report["statistics"]["messageCount"] == streamed
           and report["indexed"]["messages"] == json.loads(node(checker, recording,
                                                                "--stream-only")[1])["stream"]

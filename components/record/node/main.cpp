@@ -40,6 +40,13 @@ struct Arguments {
   std::vector<std::string> topics, meta, sets;
 };
 
+std::uint64_t realtime_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  return static_cast<std::uint64_t>(now.tv_sec) * 1000000000ull +
+         static_cast<std::uint64_t>(now.tv_nsec);
+}
+
 std::string now_iso8601() {
   const std::time_t t = std::time(nullptr);
   char text[32];
@@ -126,6 +133,10 @@ int run(const Arguments& args) {
   record::Recorder recorder(options, metadata(args, options, node_options));
   aras::runtime::Node node(node_options);
   std::size_t recorded = 0;
+  // Log time is the receive time: on the wall clock in Unix time, so that viewers place the ride
+  // in the calendar (the headers stay on the ECU's monotonic clock); on a simulated clock in
+  // simulated time, the clock the headers were stamped on.
+  const bool wall = node_options.clock == aras::runtime::ClockMode::kWall;
   for (const aras::runtime::TopicInfo& topic : aras::bus::kTopics) {
     const std::string name(topic.name);
     if (!aras::runtime::topic_matches(options.topics, name)) continue;
@@ -136,9 +147,10 @@ int run(const Arguments& args) {
                             {"producer", std::string(topic.producer)},
                             {"rate_hz", std::to_string(topic.rate_hz)}});
     node.subscribe_serialized(
-        name, [&recorder, &node, id](const aras::runtime::SerializedSample& s) {
-          recorder.push(id, static_cast<std::uint32_t>(s.header.sequence_number), node.now_ns(),
-                        s.header.stamp_ns, s.payload.data(), s.payload.size());
+        name, [&recorder, &node, id, wall](const aras::runtime::SerializedSample& s) {
+          recorder.push(id, static_cast<std::uint32_t>(s.header.sequence_number),
+                        wall ? realtime_ns() : node.now_ns(), s.header.stamp_ns, s.payload.data(),
+                        s.payload.size());
         });
     ++recorded;
   }
