@@ -90,8 +90,11 @@ def main():
         # Against the truth: every curve warning judged; without the HMI the rider takes a
         # curve beyond the envelope, and with it takes that curve slower.
         cw = [w for w in warnings if w["function"] == "curve_warning"]
-        check(cw and all(w["need"] in ("needed", "not needed") for w in cw),
+        check(cw and all(w["need"] in ("needed", "not needed", "not judged") for w in cw),
               "curve warnings judged: %s" % [w["need"] for w in cw])
+        for log in (off, on):
+            judged = [w for w in cw if w["log"] == log and w["need"] != "not judged"]
+            check(len(judged) >= 3, "%s: %d curve warnings judged" % (log, len(judged)))
         check(any(w["need"] == "needed" and float(w["lead_time"]) >= 0.0 for w in cw
                   if w["log"] == off), "a needed warning of the unwarned ride, with its lead")
         curves = table(out, "curves.csv")

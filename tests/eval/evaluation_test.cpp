@@ -124,6 +124,15 @@ TEST(TruthJudgement, AWarningInsideACurveTakenTooFastIsAboutTheNextAndTheFirstIs
   EXPECT_FALSE(e.curves[1].missed);
 }
 
+TEST(TruthJudgement, AWarningNearTheEndOfTheTruthIsNotCalledAFalseAlarm) {
+  Ride ride = s_bends(12.0);  // slow enough for both curves: no curve needs a warning
+  ride.warnings = {cw(35.0, WarningLevel::kCautionary, 0.0), cw(36.0, WarningLevel::kNone)};
+  const RideEvaluation e = evaluate(ride, options());
+  EXPECT_EQ(e.episodes[0].need, Need::kNotJudged);  // the ride's truth ends 5 s later
+  ride.warnings = {cw(20.0, WarningLevel::kCautionary, 0.0), cw(21.0, WarningLevel::kNone)};
+  EXPECT_EQ(evaluate(ride, options()).episodes[0].need, Need::kNotNeeded);
+}
+
 TEST(TruthJudgement, WithoutTruthNothingIsJudged) {
   Ride ride = s_bends(25.0);
   ride.truth.clear();

@@ -4,20 +4,22 @@
 #include <algorithm>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "second_order.hpp"
+
 namespace aras::cw::detail {
 
 namespace {
 
 using Gradient = Eigen::Matrix<double, kNodeVariables, 1>;
 using Ad1 = Eigen::AutoDiffScalar<Gradient>;
-using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad1, kNodeVariables, 1>>;
+using Ad2 = SecondOrder<kNodeVariables>;
 
 }  // namespace
 
 struct SecondOrderNode {
   Ad2 z[kNodeVariables];
   Ad2 out[kStageOutputs];
-  Ad2 weighted;
+  Ad2::Packed weighted;
 };
 
 void stage_first_order(const StageParameters& stage, const double* z, double kappa, double* values,
@@ -40,21 +42,17 @@ void StageHessian::evaluate(const StageParameters& stage, const double* z, doubl
                             const double* weights, double* hessian) {
   Ad2* zad = work_->z;
   Ad2* out = work_->out;
-  for (int j = 0; j < kNodeVariables; ++j) {
-    zad[j].value() = Ad1(z[j], kNodeVariables, j);
-    zad[j].derivatives().setConstant(Ad1(0.0));
-    zad[j].derivatives()(j) = Ad1(1.0);
-  }
+  for (int j = 0; j < kNodeVariables; ++j) zad[j] = Ad2::variable(z[j], j);
   stage_outputs(stage, zad, kappa, out);
-  Ad2& sum = work_->weighted;
-  sum.value() = Ad1(0.0);
-  sum.derivatives().setConstant(Ad1(0.0));
+  Ad2::Packed& sum = work_->weighted;
+  sum.setZero();
   for (int o = 0; o < kStageOutputs; ++o) {
-    if (weights[o] != 0.0) sum += weights[o] * out[o];
+    if (weights[o] != 0.0) sum += weights[o] * out[o].hessian;
   }
+  int k = 0;
   for (int i = 0; i < kNodeVariables; ++i) {
-    for (int j = 0; j < kNodeVariables; ++j)
-      hessian[i * kNodeVariables + j] = sum.derivatives()(i).derivatives()(j);
+    for (int j = i; j < kNodeVariables; ++j)
+      hessian[i * kNodeVariables + j] = hessian[j * kNodeVariables + i] = sum(k++);
   }
 }
 

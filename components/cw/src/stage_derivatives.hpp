@@ -1,6 +1,7 @@
-// One collocation node's stage (stage.hpp) with its exact derivatives, by Eigen AutoDiff: the
-// values and Jacobian of its outputs, and the Hessian of a weighted sum of them (a node's share
-// of the Lagrangian). Both OCP solvers evaluate the stage through these.
+// One collocation node's stage (stage.hpp) with its exact derivatives: the values and Jacobian
+// of its outputs (Eigen AutoDiff), and the Hessian of a weighted sum of them, a node's share of
+// the Lagrangian (second-order forward mode, second_order.hpp). Both OCP solvers evaluate the
+// stage through these.
 #pragma once
 
 #include <memory>
@@ -14,7 +15,7 @@ namespace aras::cw::detail {
 void stage_first_order(const StageParameters& stage, const double* z, double kappa, double* values,
                        double* jacobian);
 
-// One node's variables and outputs in second-order AD (about 25 KB): kept on the heap, made
+// One node's variables and outputs in second-order AD (about 22 KB): kept on the heap, made
 // once, so that a small stack (ulimit -s 64, a thread's) still solves and no Hessian allocates.
 struct SecondOrderNode;
 

@@ -47,15 +47,20 @@ void judge(const Ride& ride, const EvalOptions& options, RideEvaluation& e) {
         !interpolate(ride.truth, &TruthSample::accel_x, w.onset, a_x))
       continue;
     w.curve = curve_warned_about(e.curves, w, u, a_x, options.truth.warn_window);
+    // The truth ends within the warning window: a curve it warned about may lie beyond it.
+    const bool seen_through = ride.truth.back().time - w.onset >= options.truth.warn_window;
     if (w.curve < 0) {
-      w.need = Need::kNotNeeded;  // no curve near enough that a rider carrying on would mistake
+      // No curve near enough that a rider carrying on would take beyond the envelope.
+      w.need = seen_through ? Need::kNotNeeded : Need::kNotJudged;
       continue;
     }
     RiddenCurve& c = e.curves[static_cast<std::size_t>(w.curve)];
     ++c.warnings;
     w.lead_time = std::max(0.0, c.entry_time - w.onset);
     w.projected_speed = carrying_on(w.onset_distance, u, a_x, c.apex);
-    w.need = w.projected_speed > c.envelope_speed ? Need::kNeeded : Need::kNotNeeded;
+    w.need = w.projected_speed > c.envelope_speed ? Need::kNeeded
+             : seen_through                       ? Need::kNotNeeded
+                                                  : Need::kNotJudged;
   }
   for (RiddenCurve& c : e.curves) {
     if (!c.beyond_envelope) continue;
