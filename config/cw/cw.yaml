@@ -9,8 +9,11 @@ rider_profile: normal
 
 planner:
   # ipopt: the reference (Ipopt + MUMPS); fast: the structured interior point of the cw core, the
-  # same OCP at a cost linear in the nodes, Ipopt its fallback when it fails.
+  # same OCP at a cost linear in the nodes; rti: its real-time iterations, rti_iterations Newton
+  # steps per plan from the previous one (the first plan converges). Ipopt is the fallback of
+  # both when they fail.
   solver: ipopt
+  rti_iterations: 1         # [-] 1-20
   rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]
   nodes: 101                # collocation nodes [-] >= 101
   # The horizon is max(min_horizon, horizon_time of travel): a comfortable stop and a curve's

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "aras/cw/curve_warning.hpp"
 #include "aras/cw/preview_planner.hpp"
 #include "shipped_options.hpp"
 #include "synthetic_road.hpp"
@@ -288,6 +289,46 @@ TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
       ASSERT_NEAR(plan.u[k], expected.u[k], 0.1) << "speed at node " << k << ", s = " << s;
   }
   EXPECT_GE(own, plans - 1) << "the fast solver solved on its own";
+}
+
+// The real-time iterations at 100 Hz (0.25 m at 25 m/s) on the same approach, the last 90 m
+// before the curve, where the warning rises: the warning level of every cycle is Ipopt's, or
+// differs from it only at a threshold crossing, by one cycle.
+TEST(Solvers, RealTimeIterationsWarnAsIpoptDoesAtSensorRate) {
+  CwOptions ipopt = testing::untimed_options();
+  CwOptions rti = ipopt;
+  rti.planner.solver = OcpSolverKind::kRti;
+  PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);
+  PreviewPlanner planner(rti.planner, rti.vehicle, rti.rider, rti.friction);
+  CurveWarning reference_warning(ipopt.warning, ipopt.rider.ax_brake_max);
+  CurveWarning warning(rti.warning, rti.rider.ax_brake_max);
+  SyntheticRoad road;
+  road.curves.push_back(Curve{300.0, 50.0, 60.0, 20.0});
+  VehicleState state;
+  state.speed = 25.0;
+  std::vector<WarningLevel> expected, levels;
+  int real_time = 0;
+  for (int k = 0; k <= 360; ++k) {
+    const double s = 200.0 + 0.25 * k, now = 0.01 * k;
+    const RoadAhead ahead = road.ahead(s);
+    expected.push_back(
+        reference_warning.update(now, reference.plan(state, ahead), 25.0, ahead).level);
+    const PreviewManoeuvre& plan = planner.plan(state, ahead);
+    real_time += std::string(plan.solved_by) == "rti";
+    levels.push_back(warning.update(now, plan, 25.0, ahead).level);
+  }
+  EXPECT_GE(real_time, 355) << "plans by the real-time iterations themselves";
+  EXPECT_NE(std::find(expected.begin(), expected.end(), WarningLevel::kImminent), expected.end())
+      << "the approach reaches IMMINENT";
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (levels[k] == expected[k]) continue;
+    const bool at_crossing = (k > 0 && expected[k - 1] != expected[k]) ||
+                             (k + 1 < expected.size() && expected[k + 1] != expected[k]);
+    const bool one_cycle = (k > 0 && levels[k - 1] == expected[k - 1]) &&
+                           (k + 1 == levels.size() || levels[k + 1] == expected[k + 1]);
+    EXPECT_TRUE(at_crossing && one_cycle)
+        << "cycle " << k << ": " << to_string(levels[k]) << ", Ipopt's " << to_string(expected[k]);
+  }
 }
 
 }  // namespace

@@ -62,8 +62,11 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.restart_after = static_cast<int>(planner.integer("restart_after", 1, 100));
   p.max_iterations = static_cast<int>(planner.integer("max_iterations", 1, 10000));
   p.tolerance = planner.number("tolerance", 1e-10, 1e-1);
-  p.solver = planner.choice("solver", {"ipopt", "fast"}) == "fast" ? OcpSolverKind::kFast
-                                                                   : OcpSolverKind::kIpopt;
+  const std::string solver = planner.choice("solver", {"ipopt", "fast", "rti"});
+  p.solver = solver == "fast"  ? OcpSolverKind::kFast
+             : solver == "rti" ? OcpSolverKind::kRti
+                               : OcpSolverKind::kIpopt;
+  p.rti_iterations = static_cast<int>(planner.integer("rti_iterations", 1, 20));
   if (p.adherence_weight <= p.excess_weight) {
     throw ConfigError(planner.where("adherence_weight") + ": must be above planner.excess_weight");
   }

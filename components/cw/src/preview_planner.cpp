@@ -382,17 +382,18 @@ struct PreviewPlanner::Impl {
             : std::chrono::steady_clock::time_point::max();
     Solve solve;
     const char* solver = "ipopt";
-    if (options.solver == OcpSolverKind::kFast) {
+    if (options.solver != OcpSolverKind::kIpopt) {
       start = nlp->point();
-      solve = solve_structured(warm_start, deadline);
-      solver = "fast";
+      const bool real_time = options.solver == OcpSolverKind::kRti && warm_start;
+      solve = solve_structured(warm_start, real_time, deadline);
+      solver = real_time ? "rti" : "fast";
       // Ipopt is the fallback of a fast solve that fails, from the same start, in the time left.
       if (!solve.converged && !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
         nlp->point() = start;
         const int fast_iterations = solve.iterations;
         solve = solve_ipopt(warm_start, deadline);
         solve.iterations += fast_iterations;
-        solver = "fast, then ipopt";
+        solver = real_time ? "rti, then ipopt" : "fast, then ipopt";
       }
     } else {
       solve = solve_ipopt(warm_start, deadline);
@@ -454,10 +455,13 @@ struct PreviewPlanner::Impl {
     return solve;
   }
 
-  Solve solve_structured(bool warm_start, std::chrono::steady_clock::time_point deadline) {
+  // The structured interior point, to convergence or (real_time) for rti_iterations steps,
+  // whose iterate is then the plan.
+  Solve solve_structured(bool warm_start, bool real_time,
+                         std::chrono::steady_clock::time_point deadline) {
     detail::IpmSettings settings;
     settings.tolerance = options.tolerance;
-    settings.max_iterations = options.max_iterations;
+    settings.max_iterations = real_time ? options.rti_iterations : options.max_iterations;
     // As Ipopt's two applications: a small barrier from the shifted plan, a large one from a guess.
     settings.mu_init = warm_start ? 1e-5 : 0.1;
     settings.bound_push = warm_start ? 1e-6 : 1e-2;
@@ -465,8 +469,11 @@ struct PreviewPlanner::Impl {
     const detail::IpmReport report = ipm_solver->solve(nlp->data(), nlp->point(), settings);
     Solve solve;
     solve.iterations = report.iterations;
-    solve.converged = report.outcome == detail::IpmOutcome::kConverged;
+    const bool stepped = report.outcome == detail::IpmOutcome::kCapped &&
+                         report.iterations >= settings.max_iterations;
+    solve.converged = report.outcome == detail::IpmOutcome::kConverged || (real_time && stepped);
     solve.usable = report.outcome == detail::IpmOutcome::kCapped;
+    if (solve.converged) solve.failure = "";
     solve.failure = report.failure;
     return solve;
   }

@@ -1,7 +1,7 @@
 // aras-plan: the offline preview-manoeuvre planner on an OpenDRIVE road.
 //   aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2] [--n M]
 //             [--alpha RAD] [--roll RAD] [--yaw-rate RADPS] [--profile NAME|FILE] [--json]
-//             [--untimed] [--approach D --step M] [--config FILE]
+//             [--untimed] [--solver ipopt|fast|rti] [--approach D --step M] [--config FILE]
 // Plans once (or every M metres over D metres, warm-started as the node does) in a driving lane:
 // by default the road's right-hand driving lane that is wide enough at s0. Bad input, an
 // impossible initial state included: one line on stderr, exit 2 (runtime/cli.hpp).
@@ -35,8 +35,8 @@ using aras::runtime::percentile;
 constexpr const char* kUsage =
     "usage: aras-plan --road FILE.xodr [--road-id ID] [--lane ID] --s0 M --speed MPS [--ax MPS2]\n"
     "                 [--n M] [--alpha RAD] [--roll RAD] [--yaw-rate RADPS]\n"
-    "                 [--profile NAME|FILE] [--json] [--untimed] [--approach D --step M]\n"
-    "                 [--config FILE]";
+    "                 [--profile NAME|FILE] [--json] [--untimed] [--solver ipopt|fast|rti]\n"
+    "                 [--approach D --step M] [--config FILE]";
 
 struct Arguments {
   std::string road_file;
@@ -53,6 +53,7 @@ struct Arguments {
   std::string config;
   bool json = false;
   bool untimed = false;
+  std::optional<std::string> solver;  // the config's planner.solver when absent
 };
 
 // Bounds, so that one argument cannot ask for unbounded work.
@@ -98,6 +99,10 @@ std::unique_ptr<CLI::App> command_line(Arguments& a) {
   app->add_flag("--untimed", a.untimed,
                 "solve to convergence within the iteration cap, without the wall-time caps (the "
                 "results then do not depend on the machine's load)");
+  app->add_option("--solver", a.solver,
+                  "ipopt (the reference), fast (the structured interior point, converged) or rti "
+                  "(its real-time iterations along --approach); default: the config's")
+      ->check(CLI::IsMember({"ipopt", "fast", "rti"}));
   CLI::Option* approach =
       app->add_option("--approach", a.approach, "plan every --step metres over D metres [m]")
           ->type_name("D")
@@ -120,6 +125,7 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
   out["status"] = status;
   out["solve_ms"] = p.solve_time * 1e3;
   out["iterations"] = p.iterations;
+  out["solved_by"] = p.solved_by;
   out["profile"] = {{"name", o.rider.name},
                     {"ax_brake_max", o.rider.ax_brake_max},
                     {"ax_accel_max", o.rider.ax_accel_max},
@@ -234,6 +240,11 @@ int run(const Arguments& args) {
         args.config + ": planner.min_speed, max_speed)");
   }
   if (args.profile) options.rider = aras::cw::load_rider_profile(*args.profile, dir + "profiles");
+  if (args.solver) {
+    options.planner.solver = *args.solver == "fast"  ? aras::cw::OcpSolverKind::kFast
+                             : *args.solver == "rti" ? aras::cw::OcpSolverKind::kRti
+                                                     : aras::cw::OcpSolverKind::kIpopt;
+  }
   if (options.rider.ax_brake_max > options.friction.ax_max ||
       options.rider.ay_max > options.friction.ay_max) {
     throw aras::runtime::UserError("--profile: the envelope of '" + options.rider.name +

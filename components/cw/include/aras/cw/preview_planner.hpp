@@ -17,12 +17,15 @@ namespace aras::cw {
 inline constexpr double kMaxYawRate = 1.5;
 
 // Which solver plans. Ipopt is the reference; the structured interior point (`fast`) solves the
-// same OCP with a cost per iteration linear in the node count, and falls back to Ipopt when it
-// fails.
-enum class OcpSolverKind { kIpopt, kFast };
+// same OCP with a cost per iteration linear in the node count; `rti` runs its real-time
+// iterations: rti_iterations Newton steps per plan, continuing from the previous plan shifted to
+// the new s with the measured state embedded, not iterated to convergence (the first plan, and
+// any after a reset, converges). Both fall back to Ipopt when their solver fails.
+enum class OcpSolverKind { kIpopt, kFast, kRti };
 
 struct PlannerOptions {
   OcpSolverKind solver = OcpSolverKind::kIpopt;  // [-]
+  int rti_iterations = 1;                        // Newton steps of one real-time plan [-] >= 1
   int nodes = 101;                               // collocation nodes, N + 1, >= 101 [-]
   // The horizon: max(min_horizon, horizon_time of travel), long enough that a comfortable stop
   // and the entry of a curve beyond it fit, but no longer than max_step_time of travel per step

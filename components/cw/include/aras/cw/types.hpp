@@ -53,8 +53,8 @@ struct PreviewManoeuvre {
   const char* failure = "";
   double solve_time = 0.0;  // wall time of the solve [s]
   int iterations = 0;       // solver iterations, of every solver tried [-]
-  // Which solver's solution it is: "ipopt", "fast", or "ipopt" after the fast one failed
-  // ("fast, then ipopt"); empty when none converged [-].
+  // Which solver's plan it is: "ipopt", "fast", "rti" (real-time iterations), or Ipopt's after
+  // one of those failed ("fast, then ipopt", "rti, then ipopt"); empty when none converged [-].
   const char* solved_by = "";
   double cost = 0.0;              // objective [s]-equivalent [-]
   std::vector<double> s;          // arc length along the lane centre, s[0] = plan start [m]
