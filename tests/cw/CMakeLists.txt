@@ -11,6 +11,15 @@ target_compile_definitions(cw_unit_tests PRIVATE
 target_link_libraries(cw_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
+# Its own binary: it replaces operator new to count the planner's allocations.
+add_executable(cw_allocation_tests allocation_test.cpp)
+target_link_libraries(cw_allocation_tests PRIVATE aras_cw_core GTest::gtest_main aras_warnings)
+# GCC takes the replaced operator delete's free() for a mismatch with new; it is the pair's own.
+target_compile_options(cw_allocation_tests PRIVATE -Wno-mismatched-new-delete)
+target_compile_definitions(cw_allocation_tests PRIVATE
+  ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
+gtest_discover_tests(cw_allocation_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
 add_executable(cw_feeder cw_feeder.cpp)
 target_link_libraries(cw_feeder PRIVATE aras_cw_core aras_runtime)
 target_link_libraries(cw_feeder PRIVATE aras_warnings)

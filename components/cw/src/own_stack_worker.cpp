@@ -23,12 +23,13 @@ OwnStackWorker::~OwnStackWorker() {
   pthread_join(thread_, nullptr);
 }
 
-void OwnStackWorker::run(const std::function<void()>& work) {
+void OwnStackWorker::run(void* context, void (*call)(void*)) {
   std::unique_lock<std::mutex> lock(mutex_);
-  work_ = &work;
+  context_ = context;
+  call_ = call;
   error_ = nullptr;
   changed_.notify_all();
-  changed_.wait(lock, [this] { return work_ == nullptr; });
+  changed_.wait(lock, [this] { return context_ == nullptr; });
   if (error_) std::rethrow_exception(error_);
 }
 
@@ -40,19 +41,20 @@ void* OwnStackWorker::main(void* self) {
 void OwnStackWorker::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    changed_.wait(lock, [this] { return stop_ || work_ != nullptr; });
-    if (work_ == nullptr) return;  // stopping with nothing to do
-    const std::function<void()>& work = *work_;
+    changed_.wait(lock, [this] { return stop_ || context_ != nullptr; });
+    if (context_ == nullptr) return;  // stopping with nothing to do
+    void* context = context_;
+    void (*call)(void*) = call_;
     lock.unlock();
     std::exception_ptr error;
     try {
-      work();
+      call(context);
     } catch (...) {
       error = std::current_exception();
     }
     lock.lock();
     error_ = error;
-    work_ = nullptr;
+    context_ = nullptr;
     changed_.notify_all();
   }
 }

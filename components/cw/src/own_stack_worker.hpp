@@ -9,8 +9,8 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
-#include <functional>
 #include <mutex>
+#include <type_traits>
 
 namespace aras::cw::detail {
 
@@ -23,16 +23,23 @@ class OwnStackWorker {
   OwnStackWorker& operator=(const OwnStackWorker&) = delete;
 
   // Runs `work` on the worker's thread and returns when it has; what it throws is rethrown here.
-  void run(const std::function<void()>& work);
+  // `work` is called through a pointer, not copied into a std::function: a plan's cycle must
+  // not allocate.
+  template <class Work>
+  void run(Work&& work) {
+    run(&work, [](void* context) { (*static_cast<std::remove_reference_t<Work>*>(context))(); });
+  }
 
  private:
+  void run(void* context, void (*call)(void*));
   static void* main(void* self);
   void loop();
 
   pthread_t thread_{};
   std::mutex mutex_;
   std::condition_variable changed_;
-  const std::function<void()>* work_ = nullptr;  // set by run(), cleared when done
+  void* context_ = nullptr;  // set by run(), cleared when done
+  void (*call_)(void*) = nullptr;
   std::exception_ptr error_;
   bool stop_ = false;
 };
