@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
         [&](const aras::msg::Warning& w) {
           const aras::runtime::Json line = {{"topic", "aras/warning"},
                                             {"t", node.now()},
+                                            {"stamp_ns", w.header().stamp_ns()},
                                             {"level", static_cast<int>(w.level())},
                                             {"function", static_cast<int>(w.function())},
                                             {"distance_to_event", w.distance_to_event()},
@@ -65,8 +66,12 @@ int main(int argc, char** argv) {
     node.subscribe(
         aras::bus::kPreview,
         [&](const aras::msg::PreviewManoeuvre& p) {
-          std::printf("{\"topic\":\"aras/cw/preview\",\"t\":%.3f,\"status\":%d,\"nodes\":%zu}\n",
-                      node.now(), static_cast<int>(p.status()), p.s().size());
+          std::printf(
+              "{\"topic\":\"aras/cw/preview\",\"t\":%.3f,\"status\":%d,\"nodes\":%zu,"
+              "\"stamp_ns\":%llu,\"state_stamp_ns\":%llu}\n",
+              node.now(), static_cast<int>(p.status()), p.s().size(),
+              static_cast<unsigned long long>(p.header().stamp_ns()),
+              static_cast<unsigned long long>(p.state_stamp_ns()));
           std::fflush(stdout);
         },
         aras::runtime::Node::InputRole::kOptional);

@@ -3,8 +3,10 @@ change a decision), fed a rider at constant speed towards a curve too fast for i
 CAUTIONARY then IMMINENT before the curve and publishes its previews; the feeder records every
 sample. In wall time, with a CPU hog on one core and then on both, the same rider is never told
 NONE in the last 1.5 s before the curve: the node may warn later or say UNAVAILABLE, but a solve
-that has no time is never silence. In wall time (a latency is judged there) it turns UNAVAILABLE
-within a second when its inputs die, and says so before they ever came.
+that has no time is never silence. At sensor rate (100 Hz, the real-time iterations) it warns
+where the 10 Hz node does, and with a core busy it is never silent and never queues a cycle. In
+wall time (a latency is judged there) it turns UNAVAILABLE within a second when its inputs die,
+and says so before they ever came.
 
 usage: cw_node_test.py ARAS_CW CW_FEEDER ARAS_TOPIC ARAS_CLOCK
 """
@@ -23,12 +25,17 @@ NONE, CAUTIONARY, IMMINENT, UNAVAILABLE = range(4)
 FEEDER = ["--speed", "25", "--distance", "260", "--radius", "50"]
 
 
-def lockstep_approach(cw, feeder, clock):
+# At sensor rate: every 100 Hz state planned by the real-time iterations.
+SENSOR_RATE = ["--set", "planner.rate=100", "--set", "planner.solver=rti"]
+
+
+def lockstep_approach(cw, feeder, clock, cw_args=(), rate=10):
     # 260 m at 25 m/s: the curve starts at 10.4 s.
-    samples = lockstep_run(clock, [("cw_feeder", [feeder] + FEEDER), ("cw", [cw])], 11)
+    samples = lockstep_run(clock, [("cw_feeder", [feeder] + FEEDER), ("cw", [cw] + list(cw_args))],
+                           11)
     warnings = [s for s in samples if s["topic"] == "aras/warning"]
     previews = [s for s in samples if s["topic"] == "aras/cw/preview"]
-    check(len(previews) >= 100, "%d previews in 11 s at 10 Hz" % len(previews))
+    check(len(previews) >= 10 * rate, "%d previews in 11 s at %d Hz" % (len(previews), rate))
     check(all(p["nodes"] >= 101 for p in previews), "preview arrays of at least 101 nodes")
     check(all(w["function"] == 0 for w in warnings), "the CURVE_WARNING instance only")
     levels = [w["level"] for w in warnings]
@@ -45,23 +52,25 @@ def lockstep_approach(cw, feeder, clock):
     return first
 
 
-def wall_approach_under_load(cw, feeder, hogs):
+def wall_approach_under_load(cw, feeder, hogs, cw_args=()):
     """The lockstep approach on the wall clock beside `hogs` busy loops; returns the levels of the
-    last 1.5 s before the curve."""
+    last 1.5 s before the curve and the warnings' header stamps."""
     hog_processes = [subprocess.Popen(["sh", "-c", "while :; do :; done"]) for _ in range(hogs)]
-    node = Process([cw], name="aras-cw")
+    node = Process([cw] + list(cw_args), name="aras-cw")
     rider = None
     try:
         time.sleep(1.0)  # the node is up before the ride starts, as on the vehicle
         rider = Process([feeder] + FEEDER, name="feeder")
         speed, distance = float(FEEDER[1]), float(FEEDER[3])
         deadline = time.monotonic() + distance / speed + 5.0
-        warnings = []
+        warnings, previews = [], []
         while time.monotonic() < deadline:
             line = rider.next_line(deadline - time.monotonic())
             if line is None:
                 continue
             sample = json.loads(line)
+            if sample["topic"] == "aras/cw/preview":
+                previews.append(sample)
             if sample["topic"] != "aras/warning":
                 continue
             warnings.append(sample)
@@ -74,7 +83,7 @@ def wall_approach_under_load(cw, feeder, hogs):
         silent = [w for w in last if w["level"] == NONE]
         check(not silent, "NONE %.0f m before the curve with %d hogs: %r"
               % (silent[0]["rider_to_curve"], hogs, silent[0]) if silent else "")
-        return [w["level"] for w in last]
+        return [w["level"] for w in last], [w["stamp_ns"] for w in warnings], previews
     finally:
         for process in (rider, node):
             if process is not None:
@@ -112,9 +121,28 @@ def wall_input_loss(cw, feeder, topic):
 def main(cw, feeder, topic, clock):
     first = lockstep_approach(cw, feeder, clock)
     for hogs in (1, 2):
-        levels = wall_approach_under_load(cw, feeder, hogs)
+        levels, _, _ = wall_approach_under_load(cw, feeder, hogs)
         print("%d hogs: last 1.5 s before the curve: %s" % (hogs, " ".join(
             ["none", "cautionary", "imminent", "unavailable"][level] for level in levels)))
+    # At 100 Hz: the first warning where the 10 Hz node gives it, to a cycle of the slower node.
+    fast = lockstep_approach(cw, feeder, clock, SENSOR_RATE, rate=100)
+    check(abs(fast["time_to_event"] - first["time_to_event"]) <= 0.15,
+          "first warning %.2f s before the curve at 100 Hz, %.2f s at 10 Hz"
+          % (fast["time_to_event"], first["time_to_event"]))
+    # On the wall clock with a core busy: never silence, a judgement every period, and a period
+    # that finds the solve still running is judged on the last plan, never queued: each plan is
+    # of a state at most a period and a solve's cap old when it comes out.
+    levels, stamps, previews = wall_approach_under_load(cw, feeder, 1, SENSOR_RATE)
+    span = (stamps[-1] - stamps[0]) * 1e-9
+    check(len(stamps) >= 0.8 * 100 * span, "%d warnings over %.1f s at 100 Hz" % (len(stamps), span))
+    ages = sorted((p["stamp_ns"] - p["state_stamp_ns"]) * 1e-9 for p in previews[10:])
+    check(ages and ages[-1] <= 0.1, "a plan of a state %.0f ms old: a queued cycle" % (ages[-1] * 1e3))
+    gaps = [(b - a) * 1e-9 for a, b in zip(stamps, stamps[1:])]
+    print("100 Hz (rti): first warning %.2f s before the curve; with 1 hog, %d warnings over "
+          "%.1f s, longest gap %.1f ms, plans' state age median %.1f ms, max %.1f ms; last 1.5 s: %s"
+          % (fast["time_to_event"], len(stamps), span, max(gaps) * 1e3,
+             ages[len(ages) // 2] * 1e3, ages[-1] * 1e3, " ".join(
+                 ["none", "cautionary", "imminent", "unavailable"][level] for level in levels)))
     delay = wall_input_loss(cw, feeder, topic)
     print("first warning %.2f s (%.0f m) before the curve; UNAVAILABLE %.0f ms after input loss"
           % (first["time_to_event"], first["distance_to_event"], delay * 1e3))
