@@ -14,6 +14,7 @@ planner:
   # both when they fail.
   solver: ipopt
   rti_iterations: 1         # [-] 1-20
+  ipopt_fallback: true      # a failed fast or rti solve is solved again by Ipopt in the time left
   rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]
   nodes: 101                # collocation nodes [-] >= 101
   # The horizon is max(min_horizon, horizon_time of travel): a comfortable stop and a curve's

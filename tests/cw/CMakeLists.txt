@@ -10,6 +10,9 @@ target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_unit_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "ARAS_CW_SOLVER=fast")
 
 # Its own binary: it replaces operator new to count the planner's allocations.
 add_executable(cw_allocation_tests allocation_test.cpp)
@@ -54,6 +57,9 @@ target_compile_definitions(cw_road_sweep_tests PRIVATE
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
 target_link_libraries(cw_road_sweep_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
 
 # The calibration across speeds, radii and entry clothoids: long, so its own binary.
 add_executable(cw_calibration_tests calibration_test.cpp)
@@ -62,3 +68,6 @@ target_compile_definitions(cw_calibration_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_calibration_tests PRIVATE aras_warnings)
 gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")

@@ -269,6 +269,7 @@ INSTANTIATE_TEST_SUITE_P(Solvers, Planner,
 // 50 m curve (the benchmark's, 300 m to 30 m before it): the same optimum, plan after plan.
 TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
   CwOptions ipopt = testing::untimed_options();
+  ipopt.planner.solver = OcpSolverKind::kIpopt;
   CwOptions fast = ipopt;
   fast.planner.solver = OcpSolverKind::kFast;
   PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);
@@ -296,6 +297,7 @@ TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
 // differs from it only at a threshold crossing, by one cycle.
 TEST(Solvers, RealTimeIterationsWarnAsIpoptDoesAtSensorRate) {
   CwOptions ipopt = testing::untimed_options();
+  ipopt.planner.solver = OcpSolverKind::kIpopt;
   CwOptions rti = ipopt;
   rti.planner.solver = OcpSolverKind::kRti;
   PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);

@@ -2,14 +2,30 @@
 // check the calibration that is actually deployed.
 #pragma once
 
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
 #include "aras/cw/options.hpp"
 
 namespace aras::cw::testing {
+
+// ARAS_CW_SOLVER=fast runs a test binary's planner behaviour tests with the structured interior
+// point instead of the shipped solver, and without Ipopt's fallback, so that they judge it
+// alone: ctest registers each planner test binary once per solver (tests/cw/CMakeLists.txt).
+inline void apply_solver_under_test(CwOptions& options) {
+  const char* solver = std::getenv("ARAS_CW_SOLVER");
+  if (solver == nullptr || std::string(solver) == "ipopt") return;
+  if (std::string(solver) != "fast") throw std::invalid_argument("ARAS_CW_SOLVER: ipopt or fast");
+  options.planner.solver = OcpSolverKind::kFast;
+  options.planner.ipopt_fallback = false;
+}
 
 inline CwOptions shipped_options(const std::string& profile = "normal") {
   auto file = runtime::ConfigNode::load_file(ARAS_CW_CONFIG_DIR "/cw.yaml");
   CwOptions options = load_cw_options(file, ARAS_CW_CONFIG_DIR "/profiles");
   options.rider = load_rider_profile(profile, ARAS_CW_CONFIG_DIR "/profiles");
+  apply_solver_under_test(options);
   return options;
 }
 

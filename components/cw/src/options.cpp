@@ -67,6 +67,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
              : solver == "rti" ? OcpSolverKind::kRti
                                : OcpSolverKind::kIpopt;
   p.rti_iterations = static_cast<int>(planner.integer("rti_iterations", 1, 20));
+  p.ipopt_fallback = planner.flag_or("ipopt_fallback", true);
   if (p.adherence_weight <= p.excess_weight) {
     throw ConfigError(planner.where("adherence_weight") + ": must be above planner.excess_weight");
   }

@@ -387,8 +387,19 @@ struct PreviewPlanner::Impl {
       const bool real_time = options.solver == OcpSolverKind::kRti && warm_start;
       solve = solve_structured(warm_start, real_time, deadline);
       solver = real_time ? "rti" : "fast";
+      // A warm start it cannot make progress from (a curvature jump just ahead): its own cold
+      // start next, in the time left, before Ipopt.
+      if (warm_start && !solve.converged && !solve.usable &&
+          std::chrono::steady_clock::now() < deadline) {
+        const int warm_iterations = solve.iterations;
+        cold_start(state, road, ds);
+        solve = solve_structured(false, false, deadline);
+        solve.iterations += warm_iterations;
+        if (!solve.converged) nlp->point() = start;  // Ipopt's fallback starts warm
+      }
       // Ipopt is the fallback of a fast solve that fails, from the same start, in the time left.
-      if (!solve.converged && !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
+      if (options.ipopt_fallback && !solve.converged &&
+          !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
         nlp->point() = start;
         const int fast_iterations = solve.iterations;
         solve = solve_ipopt(warm_start, deadline);

@@ -19,7 +19,9 @@ constexpr double kGammaPhi = 1e-8;
 constexpr double kSwitchTheta = 1.1;  // switching condition exponents (s_theta, s_phi) [-]
 constexpr double kSwitchPhi = 2.3;
 constexpr std::size_t kFilterCapacity = 256;  // entries; a full filter starts afresh [-]
-constexpr double kMinStep = 1e-8;             // a shorter step is no progress [-]
+constexpr double kMinStep = 1e-8;
+constexpr double kMaxForcedDeltaW = 1e4;  // the most a retried step is regularised [-] // a shorter
+                                          // step is no progress [-]
 
 }  // namespace
 
@@ -253,7 +255,7 @@ bool StructuredIpm::factor(double delta_w) {
   return positive == dims_.variables && negative == kNodeStates * last + kTerminalConstraints;
 }
 
-bool StructuredIpm::newton_step(const NlpData& data, double mu) {
+bool StructuredIpm::newton_step(const NlpData& data, double mu, double min_delta_w) {
   const double half = 0.5 * data.ds;
   const int last = dims_.nodes - 1;
   double weights[kStageOutputs];
@@ -315,9 +317,10 @@ bool StructuredIpm::newton_step(const NlpData& data, double mu) {
   // Ipopt's inertia correction: the factorization succeeds exactly when the KKT matrix has as
   // many positive eigenvalues as free variables; when it does not, delta_w I is added to every
   // node's block, as small as works (from a third of the last one used).
-  double delta_w = 0.0;
-  if (!factor(0.0)) {
-    delta_w = last_delta_w_ == 0.0 ? 1e-4 : std::max(1e-20, last_delta_w_ / 3.0);
+  double delta_w = min_delta_w;
+  if (!factor(delta_w)) {
+    delta_w =
+        std::max(min_delta_w, last_delta_w_ == 0.0 ? 1e-4 : std::max(1e-20, last_delta_w_ / 3.0));
     while (!factor(delta_w)) {
       delta_w *= last_delta_w_ == 0.0 ? 100.0 : 8.0;
       if (delta_w > 1e40) return false;
@@ -409,11 +412,86 @@ void StructuredIpm::store(const NlpData& data, NlpPoint& point) const {
   point.has_multipliers = true;
 }
 
+bool StructuredIpm::line_search(const NlpData& data, double mu, bool first, double& alpha,
+                                double& alpha_dual) {
+  // The longest steps that keep every slack and multiplier inside its bounds.
+  const double tau = std::max(kTau, 1.0 - mu);
+  double alpha_primal = 1.0;
+  alpha_dual = 1.0;
+  const auto limit = [tau](double value, double step, double& longest) {
+    if (step < 0.0) longest = std::min(longest, -tau * value / step);
+  };
+  double directional = 0.0;  // of the barrier objective along the step
+  for (int k = 0; k < dims_.nodes; ++k) {
+    const Node& n = nodes_[static_cast<std::size_t>(k)];
+    for (int i = 0; i < kNodeVariables; ++i) {
+      if (n.fixed(i)) continue;
+      const double lo = n.x(i) - n.lower(i), hi = n.upper(i) - n.x(i);
+      limit(lo, n.dx(i), alpha_primal);
+      limit(hi, -n.dx(i), alpha_primal);
+      limit(n.zl(i), n.dzl(i), alpha_dual);
+      limit(n.zu(i), n.dzu(i), alpha_dual);
+      directional -= mu * (n.dx(i) / lo - n.dx(i) / hi);
+    }
+    for (int c = 0; c < kPathConstraints; ++c) {
+      limit(n.s(c), n.ds(c), alpha_primal);
+      limit(n.nu(c), n.dnu(c), alpha_dual);
+      directional -= mu * n.ds(c) / n.s(c);
+    }
+    directional += n.weight * n.jacobian.row(kOutCost).dot(n.dx);
+  }
+  directional += 2.0 * data.roll_weight * (nodes_[0].x(kRoll) - data.roll) * nodes_[0].dx(kRoll) +
+                 2.0 * data.roll_rate_weight * (nodes_[0].x(kRollRate) - data.roll_rate) *
+                     nodes_[0].dx(kRollRate);
+  // Ipopt's filter line search: a step is taken when it reduces the constraint violation or
+  // the barrier objective enough and no earlier iterate is better in both; close to
+  // feasibility, with a descent direction, the barrier objective must decrease (Armijo).
+  const double theta = constraint_violation(data, false);
+  const double phi = objective(data, false) + mu * barrier(false);
+  if (first) {
+    theta_max_ = 1e4 * std::max(1.0, theta);
+    theta_min_ = 1e-4 * std::max(1.0, theta);
+  }
+  alpha = alpha_primal;
+  bool armijo_step = false;
+  for (;;) {
+    for (Node& n : nodes_) {
+      n.x_trial = n.x + alpha * n.dx;
+      n.s_trial = n.s + alpha * n.ds;
+      stage_outputs(*data.stage, n.x_trial.data(), n.kappa, n.values_trial.data());
+    }
+    const double theta_trial = constraint_violation(data, true);
+    const double phi_trial = objective(data, true) + mu * barrier(true);
+    const bool switching = directional < 0.0 && alpha * std::pow(-directional, kSwitchPhi) >
+                                                    std::pow(theta, kSwitchTheta);
+    bool accept = false;
+    if (std::isfinite(phi_trial) && theta_trial <= theta_max_) {
+      if (switching && theta <= theta_min_) {
+        armijo_step = true;
+        accept = phi_trial <= phi + kArmijo * alpha * directional;
+      } else {
+        armijo_step = false;
+        accept = theta_trial <= (1.0 - kGammaTheta) * theta || phi_trial <= phi - kGammaPhi * theta;
+      }
+      for (const auto& [f_theta, f_phi] : filter_) {
+        if (theta_trial >= f_theta && phi_trial >= f_phi) accept = false;
+      }
+    }
+    if (accept) break;
+    alpha *= 0.5;
+    if (alpha < kMinStep) return false;
+  }
+  if (!armijo_step) {
+    if (filter_.size() == filter_.capacity()) filter_.clear();
+    filter_.emplace_back((1.0 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+  }
+  return true;
+}
+
 IpmReport StructuredIpm::solve(const NlpData& data, NlpPoint& point, const IpmSettings& settings) {
   IpmReport report;
   load(data, point, settings);
   double mu = settings.mu_init;
-  double theta_max = 0.0, theta_min = 0.0;
   filter_.clear();
   const double n_total = static_cast<double>(dims_.variables + dims_.constraints);
   for (;;) {
@@ -450,85 +528,18 @@ IpmReport StructuredIpm::solve(const NlpData& data, NlpPoint& point, const IpmSe
       store(data, point);
       return report;
     }
-    if (!newton_step(data, mu)) {
-      report.failure = "the solver could not make progress";
-      return report;
-    }
-
-    // The longest steps that keep every slack and multiplier inside its bounds.
-    const double tau = std::max(kTau, 1.0 - mu);
-    double alpha_primal = 1.0, alpha_dual = 1.0;
-    const auto limit = [tau](double value, double step, double& alpha) {
-      if (step < 0.0) alpha = std::min(alpha, -tau * value / step);
-    };
-    double directional = 0.0;  // of the barrier objective along the step
-    for (int k = 0; k < dims_.nodes; ++k) {
-      const Node& n = nodes_[static_cast<std::size_t>(k)];
-      for (int i = 0; i < kNodeVariables; ++i) {
-        if (n.fixed(i)) continue;
-        const double lo = n.x(i) - n.lower(i), hi = n.upper(i) - n.x(i);
-        limit(lo, n.dx(i), alpha_primal);
-        limit(hi, -n.dx(i), alpha_primal);
-        limit(n.zl(i), n.dzl(i), alpha_dual);
-        limit(n.zu(i), n.dzu(i), alpha_dual);
-        directional -= mu * (n.dx(i) / lo - n.dx(i) / hi);
-      }
-      for (int c = 0; c < kPathConstraints; ++c) {
-        limit(n.s(c), n.ds(c), alpha_primal);
-        limit(n.nu(c), n.dnu(c), alpha_dual);
-        directional -= mu * n.ds(c) / n.s(c);
-      }
-      directional += n.weight * n.jacobian.row(kOutCost).dot(n.dx);
-    }
-    directional += 2.0 * data.roll_weight * (nodes_[0].x(kRoll) - data.roll) * nodes_[0].dx(kRoll) +
-                   2.0 * data.roll_rate_weight * (nodes_[0].x(kRollRate) - data.roll_rate) *
-                       nodes_[0].dx(kRollRate);
-    // Ipopt's filter line search: a step is taken when it reduces the constraint violation or
-    // the barrier objective enough and no earlier iterate is better in both; close to
-    // feasibility, with a descent direction, the barrier objective must decrease (Armijo).
-    const double theta = constraint_violation(data, false);
-    const double phi = objective(data, false) + mu * barrier(false);
-    if (report.iterations == 0) {
-      theta_max = 1e4 * std::max(1.0, theta);
-      theta_min = 1e-4 * std::max(1.0, theta);
-    }
-    double alpha = alpha_primal;
-    bool armijo_step = false;
-    for (;;) {
-      for (Node& n : nodes_) {
-        n.x_trial = n.x + alpha * n.dx;
-        n.s_trial = n.s + alpha * n.ds;
-        stage_outputs(*data.stage, n.x_trial.data(), n.kappa, n.values_trial.data());
-      }
-      const double theta_trial = constraint_violation(data, true);
-      const double phi_trial = objective(data, true) + mu * barrier(true);
-      const bool switching = directional < 0.0 && alpha * std::pow(-directional, kSwitchPhi) >
-                                                      std::pow(theta, kSwitchTheta);
-      bool accept = false;
-      if (std::isfinite(phi_trial) && theta_trial <= theta_max) {
-        if (switching && theta <= theta_min) {
-          armijo_step = true;
-          accept = phi_trial <= phi + kArmijo * alpha * directional;
-        } else {
-          armijo_step = false;
-          accept =
-              theta_trial <= (1.0 - kGammaTheta) * theta || phi_trial <= phi - kGammaPhi * theta;
-        }
-        for (const auto& [f_theta, f_phi] : filter_) {
-          if (theta_trial >= f_theta && phi_trial >= f_phi) accept = false;
-        }
-      }
-      if (accept) break;
-      alpha *= 0.5;
-      if (alpha < kMinStep) {
+    // A step the line search cannot use is computed again with the nodes' blocks regularised
+    // more (towards the gradient), a few times, before the solve gives up.
+    double alpha_dual = 1.0;
+    double alpha = 0.0;
+    for (double forced_delta_w = 0.0;; forced_delta_w = std::max(1e-4, 100.0 * forced_delta_w)) {
+      if (forced_delta_w > kMaxForcedDeltaW || !newton_step(data, mu, forced_delta_w)) {
         report.failure = "the solver could not make progress";
         return report;
       }
+      if (line_search(data, mu, report.iterations == 0, alpha, alpha_dual)) break;
     }
-    if (!armijo_step) {
-      if (filter_.size() == filter_.capacity()) filter_.clear();
-      filter_.emplace_back((1.0 - kGammaTheta) * theta, phi - kGammaPhi * theta);
-    }
+
     for (int k = 0; k < dims_.nodes; ++k) {
       Node& n = nodes_[static_cast<std::size_t>(k)];
       n.x = n.x_trial;

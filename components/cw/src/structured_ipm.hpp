@@ -106,7 +106,10 @@ class StructuredIpm {
   double barrier(bool trial) const;
   void residuals(const NlpData& data, double mu, double& dual, double& primal,
                  double& complementarity) const;
-  bool newton_step(const NlpData& data, double mu);
+  // The step with at least min_delta_w on the nodes' blocks; false: none could be computed.
+  bool newton_step(const NlpData& data, double mu, double min_delta_w);
+  // The filter line search along the step: the trial point in x_trial, s_trial when true.
+  bool line_search(const NlpData& data, double mu, bool first, double& alpha, double& alpha_dual);
   // The KKT matrix with delta_w on the free variables, node by node; false: wrong inertia.
   bool factor(double delta_w);
   void build_row_blocks(const NlpData& data);
@@ -117,7 +120,8 @@ class StructuredIpm {
   std::vector<Node> nodes_;
   std::vector<RowBlock> blocks_;
   StageHessian hessian_;
-  double last_delta_w_ = 0.0;                      // the last inertia correction used [-]
+  double last_delta_w_ = 0.0;                 // the last inertia correction used [-]
+  double theta_max_ = 0.0, theta_min_ = 0.0;  // the filter's violation bounds of this solve [-]
   std::vector<std::pair<double, double>> filter_;  // (violation, barrier objective) pairs
 };
 

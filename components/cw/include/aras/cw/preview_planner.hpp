@@ -26,7 +26,10 @@ enum class OcpSolverKind { kIpopt, kFast, kRti };
 struct PlannerOptions {
   OcpSolverKind solver = OcpSolverKind::kIpopt;  // [-]
   int rti_iterations = 1;                        // Newton steps of one real-time plan [-] >= 1
-  int nodes = 101;                               // collocation nodes, N + 1, >= 101 [-]
+  // A fast or real-time solve that fails is solved again by Ipopt in the time left; false: the
+  // plan is degraded instead (tests and benchmarks that judge the fast solver alone) [-].
+  bool ipopt_fallback = true;
+  int nodes = 101;  // collocation nodes, N + 1, >= 101 [-]
   // The horizon: max(min_horizon, horizon_time of travel), long enough that a comfortable stop
   // and the entry of a curve beyond it fit, but no longer than max_step_time of travel per step
   // (the roll mode is unstable, and its collocation oscillates on longer steps), and no longer
