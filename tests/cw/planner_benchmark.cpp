@@ -1,11 +1,25 @@
-// Cold and warm solve times over a recorded approach: a rider at 25 m/s (90 km/h) towards a
-// 50 m radius curve, planned at 10 Hz from 300 m to 30 m before it with the shipped options.
-// Each benchmark run replays the whole approach and reports median, p99 and max of solve time
-// and iterations over its plans.
-//   build/tests/cw/cw_planner_benchmark
+// The solvers side by side on the same recorded approaches: Ipopt warm-started (the reference),
+// the structured interior point converged (`fast`) and its real-time iterations (`rti`), each on
+// its own (no Ipopt fallback) and without time caps, so that a slow solve is measured, not cut.
+// Each benchmark replays one approach with one solver and reports median, p99 and max of the
+// solve time and iterations, the plans not OK, and how far its plans are from Ipopt's converged
+// optimum at the same step: the relative cost difference (median and max over the plans) and
+// the largest speed and roll difference over every node of every plan.
+//   build/tests/cw/cw_planner_benchmark [--benchmark_filter=Rti]
+// Approaches (25 m/s towards a 50 m radius curve at s = 300 m unless said):
+//   Approach10Hz   plans every 2.5 m (10 Hz) from 300 m to 30 m before the curve
+//   Last50m100Hz   every 0.25 m (100 Hz) over the last 50 m before it
+//   Fast36mps      36 m/s towards a 200 m radius curve at 300 m, 10 Hz
+//   PastEnvelope   20 m/s in the steady part of a 60 m radius curve (6.7 m/s^2 against the
+//                  rider's 4), 10 Hz
+//   Adherence      32 m/s from 40 m to 10 m before a 60 m radius curve: no plan stays inside
+//                  the friction ellipse, 10 Hz
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "aras/cw/preview_planner.hpp"
@@ -23,44 +37,90 @@ struct RecordedStep {
   RoadAhead road;
 };
 
-std::vector<RecordedStep> record_approach() {
+std::vector<RecordedStep> approach(double speed, const testing::Curve& curve, double from,
+                                   double to, double step) {
   testing::SyntheticRoad road;
-  road.curves.push_back(testing::Curve{300.0, 50.0, 60.0, 20.0});
+  road.curves.push_back(curve);
   std::vector<RecordedStep> steps;
-  const double speed = 25.0;
-  for (double s = 0.0; s <= 270.0; s += speed * 0.1) {
-    RecordedStep step;
-    step.state.speed = speed;
-    step.road = road.ahead(s);
-    steps.push_back(step);
+  for (double s = from; s <= to + 1e-9; s += step) {
+    RecordedStep recorded;
+    recorded.state.speed = speed;
+    recorded.state.yaw_rate = speed * road.curvature(s);
+    recorded.state.roll = vehicle::steady_turn_roll(testing::shipped_options().vehicle, speed,
+                                                    recorded.state.yaw_rate);
+    recorded.road = road.ahead(s);
+    steps.push_back(recorded);
   }
   return steps;
 }
 
-void replay(benchmark::State& bench, bool warm, OcpSolverKind solver) {
-  CwOptions options = testing::shipped_options();
+std::vector<RecordedStep> recorded(const std::string& name) {
+  const testing::Curve curve{300.0, 50.0, 60.0, 20.0};
+  if (name == "Approach10Hz") return approach(25.0, curve, 0.0, 270.0, 2.5);
+  if (name == "Last50m100Hz") return approach(25.0, curve, 250.0, 300.0, 0.25);
+  if (name == "Fast36mps")
+    return approach(36.0, testing::Curve{300.0, 200.0, 60.0, 40.0}, 0.0, 270.0, 3.6);
+  if (name == "PastEnvelope")
+    return approach(20.0, testing::Curve{0.0, 60.0, 200.0, 20.0}, 40.0, 80.0, 2.0);
+  return approach(32.0, testing::Curve{300.0, 60.0, 60.0, 30.0}, 260.0, 290.0, 3.2);
+}
+
+CwOptions options_for(OcpSolverKind solver) {
+  CwOptions options = testing::untimed_options();
   options.planner.solver = solver;
-  const auto steps = record_approach();
-  std::vector<double> times;
-  std::vector<double> iterations;
-  std::vector<double> comfortable_times;  // plans that stay inside the rider's envelope
-  int degraded = 0;
+  options.planner.ipopt_fallback = false;
+  return options;
+}
+
+// Ipopt's converged plans along an approach, once per approach.
+struct Reference {
+  std::vector<double> cost;
+  std::vector<std::vector<double>> u, phi;
+};
+
+const Reference& reference(const std::string& name) {
+  static std::map<std::string, Reference> cache;
+  auto found = cache.find(name);
+  if (found != cache.end()) return found->second;
+  const CwOptions options = options_for(OcpSolverKind::kIpopt);
+  PreviewPlanner planner(options.planner, options.vehicle, options.rider, options.friction);
+  Reference r;
+  for (const RecordedStep& step : recorded(name)) {
+    const PreviewManoeuvre& plan = planner.plan(step.state, step.road);
+    r.cost.push_back(plan.cost);
+    r.u.push_back(plan.u);
+    r.phi.push_back(plan.phi);
+  }
+  return cache.emplace(name, std::move(r)).first->second;
+}
+
+void replay(benchmark::State& bench, const std::string& name, OcpSolverKind solver) {
+  const auto steps = recorded(name);
+  const Reference& ref = reference(name);
+  const CwOptions options = options_for(solver);
+  std::vector<double> times, iterations, cost_differences;
+  double speed_difference = 0.0, roll_difference = 0.0;
+  int not_ok = 0;
   for (auto _ : bench) {
     PreviewPlanner planner(options.planner, options.vehicle, options.rider, options.friction);
     times.clear();
     iterations.clear();
-    comfortable_times.clear();
-    degraded = 0;
-    for (const auto& step : steps) {
-      if (!warm) planner.reset();
-      const auto& plan = planner.plan(step.state, step.road);
+    cost_differences.clear();
+    speed_difference = roll_difference = 0.0;
+    not_ok = 0;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const PreviewManoeuvre& plan = planner.plan(steps[i].state, steps[i].road);
       times.push_back(plan.solve_time * 1e3);
-      const bool comfortable =
-          plan.status == PlanStatus::kOk &&
-          *std::max_element(plan.envelope_excess.begin(), plan.envelope_excess.end()) < 1e-3;
-      if (comfortable) comfortable_times.push_back(plan.solve_time * 1e3);
       iterations.push_back(plan.iterations);
-      degraded += plan.status != PlanStatus::kOk;
+      if (plan.status != PlanStatus::kOk) {
+        ++not_ok;
+        continue;
+      }
+      cost_differences.push_back(100.0 * std::abs(plan.cost - ref.cost[i]) / std::abs(ref.cost[i]));
+      for (std::size_t k = 0; k < plan.size() && k < ref.u[i].size(); ++k) {
+        speed_difference = std::max(speed_difference, std::abs(plan.u[k] - ref.u[i][k]));
+        roll_difference = std::max(roll_difference, std::abs(plan.phi[k] - ref.phi[i][k]));
+      }
     }
   }
   bench.counters["plans"] = static_cast<double>(times.size());
@@ -68,34 +128,38 @@ void replay(benchmark::State& bench, bool warm, OcpSolverKind solver) {
   bench.counters["ms_p99"] = percentile(times, 0.99);
   bench.counters["ms_max"] = percentile(times, 1.0);
   bench.counters["it_median"] = percentile(iterations, 0.5);
-  bench.counters["it_p99"] = percentile(iterations, 0.99);
   bench.counters["it_max"] = percentile(iterations, 1.0);
-  bench.counters["not_ok"] = degraded;
-  // The rest are approaches the rider can no longer make comfortably (already IMMINENT).
-  bench.counters["comfortable_plans"] = static_cast<double>(comfortable_times.size());
-  bench.counters["comfortable_ms_p99"] = percentile(comfortable_times, 0.99);
-  bench.counters["nodes"] = options.planner.nodes;
+  bench.counters["not_ok"] = not_ok;
+  bench.counters["cost_diff_pct_median"] = percentile(cost_differences, 0.5);
+  bench.counters["cost_diff_pct_max"] = percentile(cost_differences, 1.0);
+  bench.counters["du_max"] = speed_difference;
+  bench.counters["dphi_max"] = roll_difference;
 }
 
-void BM_ColdSolveOverApproach(benchmark::State& bench) {
-  replay(bench, false, OcpSolverKind::kIpopt);
+void register_all() {
+  for (const char* name :
+       {"Approach10Hz", "Last50m100Hz", "Fast36mps", "PastEnvelope", "Adherence"}) {
+    for (const auto& [label, solver] :
+         {std::pair{"Ipopt", OcpSolverKind::kIpopt}, std::pair{"Fast", OcpSolverKind::kFast},
+          std::pair{"Rti", OcpSolverKind::kRti}}) {
+      const std::string approach_name = name;
+      const OcpSolverKind kind = solver;
+      benchmark::RegisterBenchmark(
+          (std::string(label) + "/" + name).c_str(),
+          [approach_name, kind](benchmark::State& bench) { replay(bench, approach_name, kind); })
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
 }
-void BM_WarmSolveOverApproach(benchmark::State& bench) {
-  replay(bench, true, OcpSolverKind::kIpopt);
-}
-void BM_FastColdSolveOverApproach(benchmark::State& bench) {
-  replay(bench, false, OcpSolverKind::kFast);
-}
-void BM_FastWarmSolveOverApproach(benchmark::State& bench) {
-  replay(bench, true, OcpSolverKind::kFast);
-}
-
-BENCHMARK(BM_ColdSolveOverApproach)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WarmSolveOverApproach)->Iterations(3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FastColdSolveOverApproach)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FastWarmSolveOverApproach)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aras::cw
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  aras::cw::register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
