@@ -1,6 +1,6 @@
 # Core: OCP, Ipopt solver, warning logic, the planning step, options. No DDS.
 add_library(aras_cw_core STATIC src/ocp.cpp src/stage_derivatives.cpp src/preview_nlp.cpp
-                               src/structured_ipm.cpp src/symmetric_indefinite.cpp
+                               src/structured_ipm.cpp src/symmetric_indefinite.cpp src/ocp_solver.cpp
                                src/preview_planner.cpp
                                src/curve_warning.cpp
                                src/curve_warning_function.cpp src/options.cpp

@@ -1,16 +1,14 @@
 #include "aras/cw/preview_planner.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "ocp_solver.hpp"
 #include "own_stack_worker.hpp"
 #include "preview_nlp.hpp"
-#include "structured_ipm.hpp"
 
 namespace aras::cw {
 
@@ -49,13 +47,10 @@ double mean_over(const std::vector<double>& samples, double spacing, double from
 struct PreviewPlanner::Impl {
   PlannerOptions options;
   detail::StageParameters stage;
-  Ipopt::SmartPtr<detail::PreviewNlp> nlp;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> cold_app;  // from a guess: adaptive barrier
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> warm_app;  // from the shifted plan: warm start
-  std::unique_ptr<detail::StructuredIpm> ipm_solver;  // the fast solver, when chosen
-  NlpPoint start;          // a fast solve's starting point, for Ipopt when it falls back
-  bool cold_used = false;  // each app has seen the problem once: ReOptimize from then on
-  bool warm_used = false;
+  Ipopt::SmartPtr<detail::PreviewNlp> nlp;     // the problem, its data and point
+  std::unique_ptr<detail::IpoptSolver> ipopt;  // the reference, and the others' fallback
+  std::unique_ptr<detail::OcpSolver> fast;     // the structured interior point, when chosen
+  NlpPoint start;  // a fast solve's starting point, for Ipopt when it falls back
 
   // A primal-dual point on its grid.
   struct GridPoint {
@@ -91,42 +86,13 @@ struct PreviewPlanner::Impl {
     last.point = warm.point = nlp->point();
     result.resize(static_cast<std::size_t>(nlp->dims().nodes));
 
-    // Two solver instances with fixed strategies: options that shape Ipopt's algorithm (barrier
-    // update, initialisation) are read when it is built, not on ReOptimizeTNLP.
-    cold_app = make_application(options, false);
-    warm_app = make_application(options, true);
+    ipopt = std::make_unique<detail::IpoptSolver>(nlp, options);
     if (options.solver != OcpSolverKind::kIpopt) {
-      ipm_solver = std::make_unique<detail::StructuredIpm>(nlp->dims(), stage);
+      fast = std::make_unique<detail::StructuredSolver>(nlp->dims(), stage, nlp->data(),
+                                                        nlp->point(), options,
+                                                        options.solver == OcpSolverKind::kRti);
       start = nlp->point();
     }
-  }
-
-  static Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const PlannerOptions& options,
-                                                                   bool warm) {
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->RethrowNonIpoptException(true);
-    auto& ipopt = *app->Options();
-    ipopt.SetIntegerValue("print_level", 0);
-    ipopt.SetStringValue("sb", "yes");
-    ipopt.SetStringValue("linear_solver", "mumps");
-    ipopt.SetStringValue("hessian_approximation", "exact");
-    ipopt.SetNumericValue("tol", options.tolerance);
-    ipopt.SetNumericValue("acceptable_tol", 10.0 * options.tolerance);
-    ipopt.SetIntegerValue("acceptable_iter", 5);
-    ipopt.SetIntegerValue("max_iter", options.max_iterations);
-    if (warm) {
-      // Close to the solution: primal and multipliers from the shifted plan, a small fixed
-      // barrier parameter instead of the adaptive search's extra linear solves.
-      ipopt.SetStringValue("warm_start_init_point", "yes");
-      ipopt.SetNumericValue("warm_start_bound_push", 1e-6);
-      ipopt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-      ipopt.SetStringValue("mu_strategy", "monotone");
-      ipopt.SetNumericValue("mu_init", 1e-5);
-    } else {
-      ipopt.SetStringValue("mu_strategy", "adaptive");
-    }
-    app->Initialize("");  // no ipopt.opt from the working directory: behaviour is config/ only
-    return app;
   }
 
   // The fastest speed at each sample of the road ahead from which the rider can still slow
@@ -380,12 +346,12 @@ struct PreviewPlanner::Impl {
             ? started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(cap))
             : std::chrono::steady_clock::time_point::max();
-    Solve solve;
+    detail::OcpSolve solve;
     const char* solver = "ipopt";
-    if (options.solver != OcpSolverKind::kIpopt) {
+    if (fast) {
       start = nlp->point();
       const bool real_time = options.solver == OcpSolverKind::kRti && warm_start;
-      solve = solve_structured(warm_start, real_time, deadline);
+      solve = fast->solve(warm_start, deadline);
       solver = real_time ? "rti" : "fast";
       // A warm start it cannot make progress from (a curvature jump just ahead): its own cold
       // start next, in the time left, before Ipopt.
@@ -393,7 +359,7 @@ struct PreviewPlanner::Impl {
           std::chrono::steady_clock::now() < deadline) {
         const int warm_iterations = solve.iterations;
         cold_start(state, road, ds);
-        solve = solve_structured(false, false, deadline);
+        solve = fast->solve(false, deadline);
         solve.iterations += warm_iterations;
         if (!solve.converged) nlp->point() = start;  // Ipopt's fallback starts warm
       }
@@ -402,12 +368,12 @@ struct PreviewPlanner::Impl {
           !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
         nlp->point() = start;
         const int fast_iterations = solve.iterations;
-        solve = solve_ipopt(warm_start, deadline);
+        solve = ipopt->solve(warm_start, deadline);
         solve.iterations += fast_iterations;
         solver = real_time ? "rti, then ipopt" : "fast, then ipopt";
       }
     } else {
-      solve = solve_ipopt(warm_start, deadline);
+      solve = ipopt->solve(warm_start, deadline);
     }
     result.iterations = solve.iterations;
     const bool converged = solve.converged;
@@ -438,72 +404,6 @@ struct PreviewPlanner::Impl {
     }
     result.solve_time = seconds_since(started);
     return result;
-  }
-
-  // What one solver made of the problem in nlp: point() holds the result when usable.
-  struct Solve {
-    bool converged = false;  // the solution
-    bool usable = false;     // a capped solve's finite iterate: a start, not a plan
-    int iterations = 0;
-    const char* failure = "";
-  };
-
-  Solve solve_ipopt(bool warm_start, std::chrono::steady_clock::time_point deadline) {
-    nlp->reset_solution();
-    nlp->set_deadline(deadline);
-    Ipopt::IpoptApplication& app = warm_start ? *warm_app : *cold_app;
-    bool& used = warm_start ? warm_used : cold_used;
-    const Ipopt::SmartPtr<Ipopt::TNLP> problem(GetRawPtr(nlp));
-    const Ipopt::ApplicationReturnStatus status =
-        used ? app.ReOptimizeTNLP(problem) : app.OptimizeTNLP(problem);
-    used = true;
-    Solve solve;
-    if (auto stats = app.Statistics(); IsValid(stats)) solve.iterations = stats->IterationCount();
-    solve.converged = nlp->solution_valid() && (status == Ipopt::Solve_Succeeded ||
-                                                status == Ipopt::Solved_To_Acceptable_Level);
-    solve.usable = nlp->iterate_usable();
-    if (!solve.converged) solve.failure = failure_text(status);
-    return solve;
-  }
-
-  // The structured interior point, to convergence or (real_time) for rti_iterations steps,
-  // whose iterate is then the plan.
-  Solve solve_structured(bool warm_start, bool real_time,
-                         std::chrono::steady_clock::time_point deadline) {
-    detail::IpmSettings settings;
-    settings.tolerance = options.tolerance;
-    settings.max_iterations = real_time ? options.rti_iterations : options.max_iterations;
-    // As Ipopt's two applications: a small barrier from the shifted plan, a large one from a guess.
-    settings.mu_init = warm_start ? 1e-5 : 0.1;
-    settings.bound_push = warm_start ? 1e-6 : 1e-2;
-    settings.deadline = deadline;
-    const detail::IpmReport report = ipm_solver->solve(nlp->data(), nlp->point(), settings);
-    Solve solve;
-    solve.iterations = report.iterations;
-    const bool stepped = report.outcome == detail::IpmOutcome::kCapped &&
-                         report.iterations >= settings.max_iterations;
-    solve.converged = report.outcome == detail::IpmOutcome::kConverged || (real_time && stepped);
-    solve.usable = report.outcome == detail::IpmOutcome::kCapped;
-    if (solve.converged) solve.failure = "";
-    solve.failure = report.failure;
-    return solve;
-  }
-
-  static const char* failure_text(Ipopt::ApplicationReturnStatus status) {
-    switch (status) {
-      case Ipopt::Maximum_Iterations_Exceeded:
-        return "the solver reached its iteration cap";
-      case Ipopt::User_Requested_Stop:
-      case Ipopt::Maximum_CpuTime_Exceeded:
-        return "the solver ran out of time";
-      case Ipopt::Infeasible_Problem_Detected:
-        return "the solver found the problem locally infeasible";
-      case Ipopt::Restoration_Failed:
-      case Ipopt::Error_In_Step_Computation:
-        return "the solver could not make progress";
-      default:
-        return "the solver failed";
-    }
   }
 
   const PreviewManoeuvre& fail(std::chrono::steady_clock::time_point started) {
