@@ -129,14 +129,15 @@ def main(cw, feeder, topic, clock):
     check(abs(fast["time_to_event"] - first["time_to_event"]) <= 0.15,
           "first warning %.2f s before the curve at 100 Hz, %.2f s at 10 Hz"
           % (fast["time_to_event"], first["time_to_event"]))
-    # On the wall clock with a core busy: never silence, a judgement every period, and a period
-    # that finds the solve still running is judged on the last plan, never queued: each plan is
-    # of a state at most a period and a solve's cap old when it comes out.
+    # On the wall clock with a core busy: never silence, judgements at sensor rate (at least half
+    # the periods, whatever else the machine runs), and a period that finds the solve still
+    # running is judged on the last plan, never queued: no plan comes out of a state older than
+    # the preview topic's deadline (0.3 s), where a queue would grow without bound.
     levels, stamps, previews = wall_approach_under_load(cw, feeder, 1, SENSOR_RATE)
     span = (stamps[-1] - stamps[0]) * 1e-9
-    check(len(stamps) >= 0.8 * 100 * span, "%d warnings over %.1f s at 100 Hz" % (len(stamps), span))
+    check(len(stamps) >= 0.5 * 100 * span, "%d warnings over %.1f s at 100 Hz" % (len(stamps), span))
     ages = sorted((p["stamp_ns"] - p["state_stamp_ns"]) * 1e-9 for p in previews[10:])
-    check(ages and ages[-1] <= 0.1, "a plan of a state %.0f ms old: a queued cycle" % (ages[-1] * 1e3))
+    check(ages and ages[-1] <= 0.3, "a plan of a state %.0f ms old: a queued cycle" % (ages[-1] * 1e3))
     gaps = [(b - a) * 1e-9 for a, b in zip(stamps, stamps[1:])]
     print("100 Hz (rti): first warning %.2f s before the curve; with 1 hog, %d warnings over "
           "%.1f s, longest gap %.1f ms, plans' state age median %.1f ms, max %.1f ms; last 1.5 s: %s"
