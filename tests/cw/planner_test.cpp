@@ -265,17 +265,35 @@ INSTANTIATE_TEST_SUITE_P(Solvers, Planner,
                            return solver.param == OcpSolverKind::kFast ? "Fast" : "Ipopt";
                          });
 
+// A planner with `solver` and the Ipopt planner it is judged against, both untimed.
+struct AgainstIpopt {
+  explicit AgainstIpopt(OcpSolverKind solver)
+      : options(with_solver(testing::untimed_options(), OcpSolverKind::kIpopt)),
+        tested(with_solver(options, solver)),
+        reference(options.planner, options.vehicle, options.rider, options.friction),
+        planner(tested.planner, tested.vehicle, tested.rider, tested.friction) {}
+  static CwOptions with_solver(CwOptions o, OcpSolverKind solver) {
+    o.planner.solver = solver;
+    return o;
+  }
+  CwOptions options, tested;
+  PreviewPlanner reference, planner;
+};
+
+// The benchmark's approach: a 50 m radius curve at s = 300 m.
+SyntheticRoad benchmark_approach() {
+  SyntheticRoad road;
+  road.curves.push_back(Curve{300.0, 50.0, 60.0, 20.0});
+  return road;
+}
+
 // The structured interior point and Ipopt, each warm-started along an approach at 25 m/s to a
 // 50 m curve (the benchmark's, 300 m to 30 m before it): the same optimum, plan after plan.
 TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
-  CwOptions ipopt = testing::untimed_options();
-  ipopt.planner.solver = OcpSolverKind::kIpopt;
-  CwOptions fast = ipopt;
-  fast.planner.solver = OcpSolverKind::kFast;
-  PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);
-  PreviewPlanner planner(fast.planner, fast.vehicle, fast.rider, fast.friction);
-  SyntheticRoad road;
-  road.curves.push_back(Curve{300.0, 50.0, 60.0, 20.0});
+  AgainstIpopt solvers(OcpSolverKind::kFast);
+  PreviewPlanner& reference = solvers.reference;
+  PreviewPlanner& planner = solvers.planner;
+  const SyntheticRoad road = benchmark_approach();
   VehicleState state;
   state.speed = 25.0;
   int own = 0, plans = 0;
@@ -296,16 +314,13 @@ TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
 // before the curve, where the warning rises: the warning level of every cycle is Ipopt's, or
 // differs from it only at a threshold crossing, by one cycle.
 TEST(Solvers, RealTimeIterationsWarnAsIpoptDoesAtSensorRate) {
-  CwOptions ipopt = testing::untimed_options();
-  ipopt.planner.solver = OcpSolverKind::kIpopt;
-  CwOptions rti = ipopt;
-  rti.planner.solver = OcpSolverKind::kRti;
-  PreviewPlanner reference(ipopt.planner, ipopt.vehicle, ipopt.rider, ipopt.friction);
-  PreviewPlanner planner(rti.planner, rti.vehicle, rti.rider, rti.friction);
-  CurveWarning reference_warning(ipopt.warning, ipopt.rider.ax_brake_max);
-  CurveWarning warning(rti.warning, rti.rider.ax_brake_max);
-  SyntheticRoad road;
-  road.curves.push_back(Curve{300.0, 50.0, 60.0, 20.0});
+  AgainstIpopt solvers(OcpSolverKind::kRti);
+  PreviewPlanner& reference = solvers.reference;
+  PreviewPlanner& planner = solvers.planner;
+  const CwOptions& options = solvers.options;
+  CurveWarning reference_warning(options.warning, options.rider.ax_brake_max);
+  CurveWarning warning(options.warning, options.rider.ax_brake_max);
+  const SyntheticRoad road = benchmark_approach();
   VehicleState state;
   state.speed = 25.0;
   std::vector<WarningLevel> expected, levels;
