@@ -1,7 +1,8 @@
 // Work run on a thread of the worker's own, with a stack of a size it chooses. The planner's
-// second-order automatic differentiation of the motorcycle model needs about 60 KiB of stack
-// (Eigen's AutoDiff temporaries, 1.2 KB each), which a small process limit (ulimit -s 64, or a
-// thread's default under it) does not leave: on the caller's stack it crashed there.
+// second-order automatic differentiation of the motorcycle model needs tens of KiB of stack
+// (each temporary carries a gradient and a Hessian, about 1 KB), which a small process limit
+// (ulimit -s 64, or a thread's default under it) does not leave: on the caller's stack it
+// crashed there.
 #pragma once
 
 #include <pthread.h>

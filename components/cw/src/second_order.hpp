@@ -1,8 +1,9 @@
 // A number carrying its gradient and Hessian with respect to N variables (second-order forward
 // mode, the Hessian stored as its packed upper triangle): the stage's exact Hessian in one pass,
-// several times cheaper than Eigen's nested AutoDiffScalar, which builds the Hessian through
-// N first-order numbers of N derivatives each. Only the operations the stage and the vehicle
-// model use are defined: + - * / with numbers and with doubles, sin, cos, comparisons.
+// 1.7 times cheaper than Eigen's nested AutoDiffScalar (about 20 against 35 us a node), which
+// builds the Hessian through N first-order numbers of N derivatives each. Only the operations the
+// stage and the vehicle model use are defined: + - * / with numbers and with doubles, sin, cos,
+// comparisons.
 #pragma once
 
 #include <Eigen/Core>

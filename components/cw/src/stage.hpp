@@ -1,7 +1,7 @@
 // One collocation node of the preview-manoeuvre OCP as a single templated function of the node's
-// 10 variables: space-domain dynamics, running cost and path constraints. The NLP evaluates it
-// with doubles, with first-order and with nested (second-order) Eigen AutoDiff: exact sparse
-// Jacobian and Hessian without finite differences.
+// 13 variables: space-domain dynamics, running cost and path constraints. The solvers evaluate it
+// with doubles, with first-order Eigen AutoDiff and with second-order forward-mode numbers
+// (stage_derivatives.hpp): exact Jacobian and Hessian without finite differences.
 #pragma once
 
 #include <cmath>
