@@ -20,6 +20,7 @@
 #include "aras/gateway/gateway.hpp"
 #include "aras/gateway/mapping.hpp"
 #include "aras/runtime/cli.hpp"
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/log.hpp"
 #include "aras/runtime/node.hpp"
 #include "decode.hpp"
@@ -92,10 +93,8 @@ int node_main(const Arguments& args) {
   std::string can_url = args.frames.can_url, dbc_file = args.frames.dbc_file;
   const ConfigNode config = ConfigNode::load_file(config_file);
   for (const std::string& set : args.sets) config.set(set);
-  const std::string dir = config_file.substr(0, config_file.find_last_of('/') + 1);
   if (dbc_file.empty()) {
-    dbc_file = config.text("dbc");
-    if (!dbc_file.empty() && dbc_file[0] != '/') dbc_file = dir + dbc_file;
+    dbc_file = aras::runtime::beside(config_file, config.text("dbc"));
   } else {
     config.skip("dbc");
   }

@@ -12,6 +12,7 @@
 #include "aras/msg/roadPubSubTypes.h"
 #include "aras/msg/statePubSubTypes.h"
 #include "aras/msg/warningPubSubTypes.h"
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/node.hpp"
 #include "aras/runtime/run_node.hpp"
 #include "aras/warning/warning_sample.hpp"
@@ -97,8 +98,8 @@ void to_idl(const aras::cw::WarningDecision& decision, aras::msg::Warning& out) 
 
 int run(const ConfigNode& config) {
   // The rider profiles are files beside cw.yaml.
-  const std::string dir = config.file().substr(0, config.file().find_last_of('/') + 1);
-  const aras::cw::CwOptions options = aras::cw::load_cw_options(config, dir + "profiles");
+  const aras::cw::CwOptions options =
+      aras::cw::load_cw_options(config, aras::runtime::beside(config.file(), "profiles"));
   const aras::runtime::NodeOptions node_options = aras::runtime::load_node_options(config, "cw");
   config.finish();
 

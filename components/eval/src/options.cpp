@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "aras/cw/options.hpp"
+#include "aras/runtime/files.hpp"
 
 namespace aras::eval {
 
@@ -11,11 +12,6 @@ namespace {
 
 using runtime::ConfigError;
 using runtime::ConfigNode;
-
-std::string beside(const ConfigNode& config, const std::string& path) {
-  if (path.empty() || path[0] == '/') return path;
-  return config.file().substr(0, config.file().find_last_of('/') + 1) + path;
-}
 
 ArasFunction function_named(const ConfigNode& list, const std::string& name) {
   for (std::size_t i = 0; i < hmi::kFunctionCount; ++i) {
@@ -32,15 +28,15 @@ EvalOptions load_eval_options(const ConfigNode& config) {
   EvalOptions o;
   {
     // The curve warning's own file: its envelope and friction, validated by its own loader.
-    const std::string file = beside(config, config.text("curve_warning"));
+    const std::string file = runtime::beside(config.file(), config.text("curve_warning"));
     const ConfigNode cw_config = ConfigNode::load_file(file);
-    const cw::CwOptions cw =
-        cw::load_cw_options(cw_config, file.substr(0, file.find_last_of('/') + 1) + "profiles");
+    const cw::CwOptions cw = cw::load_cw_options(cw_config, runtime::beside(file, "profiles"));
     o.rider = cw.rider;
     o.friction = cw.friction;
   }
   {
-    const ConfigNode road = ConfigNode::load_file(beside(config, config.text("road")));
+    const ConfigNode road =
+        ConfigNode::load_file(runtime::beside(config.file(), config.text("road")));
     o.truth.curve_curvature = road.child("ahead").number("curve_curvature", 1e-5, 1.0);
   }
 

@@ -21,6 +21,7 @@
 #include "aras/ridesim/scenario.hpp"
 #include "aras/ridesim/simulation.hpp"
 #include "aras/runtime/cli.hpp"
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/json.hpp"
 #include "aras/runtime/node.hpp"
 #include "aras/runtime/paths.hpp"
@@ -146,15 +147,10 @@ void print_summary(const Simulation& sim, double wall_seconds) {
   std::fflush(stdout);
 }
 
-std::string resolve(const std::string& base_file, const std::string& path) {
-  if (path.empty() || path[0] == '/') return path;
-  return base_file.substr(0, base_file.find_last_of('/') + 1) + path;
-}
-
 int run(const Arguments& args) {
   const ConfigNode config = ConfigNode::load_file(args.config_file);
-  const std::string dbc_file = resolve(args.config_file, config.text("dbc"));
-  const std::string plant_file = resolve(args.config_file, config.text("plant"));
+  const std::string dbc_file = aras::runtime::beside(args.config_file, config.text("dbc"));
+  const std::string plant_file = aras::runtime::beside(args.config_file, config.text("plant"));
   const aras::runtime::NodeOptions node_options =
       aras::runtime::load_node_options(config, "ridesim");
   config.finish();

@@ -11,6 +11,7 @@
 #include "aras/road/map_matcher.hpp"
 #include "aras/road/options.hpp"
 #include "aras/road/road_ahead.hpp"
+#include "aras/runtime/files.hpp"
 #include "aras/runtime/node.hpp"
 #include "aras/runtime/run_node.hpp"
 
@@ -28,10 +29,7 @@ struct RoadNodeOptions {
 
 RoadNodeOptions load_options(const ConfigNode& config) {
   RoadNodeOptions o;
-  o.map_file = config.text("map");
-  if (!o.map_file.empty() && o.map_file[0] != '/') {
-    o.map_file = config.file().substr(0, config.file().find_last_of('/') + 1) + o.map_file;
-  }
+  o.map_file = aras::runtime::beside(config.file(), config.text("map"));
   o.rate = config.number("rate", 1.0, 100.0);
   o.ahead = aras::road::load_road_ahead_options(config.child("ahead"));
   const ConfigNode m = config.child("matching");

@@ -9,6 +9,11 @@
 
 namespace aras::runtime {
 
+std::string beside(const std::string& file, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  return file.substr(0, file.find_last_of('/') + 1) + path;
+}
+
 std::string why_unreadable(const std::string& path) {
   struct stat info {};
   if (stat(path.c_str(), &info) != 0) return std::string("cannot open: ") + std::strerror(errno);

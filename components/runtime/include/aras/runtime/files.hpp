@@ -17,4 +17,8 @@ bool read_user_file(const std::string& path, std::string& text, std::string& err
 // words of read_user_file().
 std::string why_unreadable(const std::string& path);
 
+// `path` as a configuration file names it: absolute, or relative to the directory of `file`
+// (the file that names it). An empty path stays empty.
+std::string beside(const std::string& file, const std::string& path);
+
 }  // namespace aras::runtime
