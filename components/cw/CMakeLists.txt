@@ -1,16 +1,15 @@
 # Core: OCP, Ipopt solver, warning logic, the planning step, options. No DDS.
 add_library(aras_cw_core STATIC src/ocp.cpp src/stage_derivatives.cpp src/preview_nlp.cpp
-                               src/structured_ipm.cpp src/symmetric_indefinite.cpp src/ocp_solver.cpp
+                               src/structured_ipm.cpp src/kkt_block_factor.cpp
+                               src/symmetric_indefinite.cpp src/ocp_solver.cpp
                                src/preview_planner.cpp
                                src/curve_warning.cpp
                                src/curve_warning_function.cpp src/options.cpp
                                src/own_stack_worker.cpp)
 target_include_directories(aras_cw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-find_package(LAPACK REQUIRED)  # the structured interior point's small indefinite blocks
 target_link_libraries(aras_cw_core PUBLIC aras_config aras_vehicle aras_warning_filter
-                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT Threads::Threads
-                                           LAPACK::LAPACK)
+                                   PRIVATE Eigen3::Eigen PkgConfig::IPOPT Threads::Threads)
 target_link_libraries(aras_cw_core PRIVATE aras_warnings)
 
 # The node: IDL <-> core conversion and wiring only.

@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
-add_executable(cw_unit_tests nlp_derivatives_test.cpp planner_test.cpp warning_test.cpp
-                             options_test.cpp step_test.cpp rider_states_test.cpp)
+add_executable(cw_unit_tests nlp_derivatives_test.cpp kkt_factor_test.cpp planner_test.cpp
+                             warning_test.cpp options_test.cpp step_test.cpp rider_states_test.cpp)
 target_link_libraries(cw_unit_tests PRIVATE aras_cw_core Eigen3::Eigen PkgConfig::IPOPT
                                             GTest::gtest_main)
 # The derivatives test reaches the NLP itself, a private part of the core.

@@ -1,11 +1,13 @@
 // The NLP's derivatives: exact Jacobian and Hessian against central finite differences at random
-// points.
+// points, and the stage's Hessian by parts against the stage differentiated whole.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "preview_nlp.hpp"
+#include "second_order.hpp"
+#include "stage_derivatives.hpp"
 
 namespace aras::cw {
 namespace {
@@ -152,6 +154,42 @@ TEST_F(NlpDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
             (gp[static_cast<std::size_t>(i)] - gm[static_cast<std::size_t>(i)]) / (2 * h);
         const double exact = dense[static_cast<std::size_t>(i * dims.variables + j)];
         ASSERT_NEAR(exact, fd, 2e-5 * std::max(1.0, std::abs(fd))) << "H(" << i << "," << j << ")";
+      }
+    }
+  }
+}
+
+// The Hessian by parts differentiates each piece of the stage in the variables it reads; the
+// stage in second-order numbers of all 13 variables is the reference, to rounding: a piece that
+// came to read another variable, or to be nonlinear in one it takes as linear, fails here.
+TEST(StageHessian, MatchesTheStageDifferentiatedWhole) {
+  using Whole = detail::SecondOrder<kNodeVariables>;
+  const StageParameters stage = stage_parameters();
+  detail::StageHessian by_parts;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const std::vector<double> z = random_point(rng, 1);
+    const double kappa = 0.02 * unit(rng);
+    double weights[detail::kStageOutputs];
+    for (double& w : weights) w = unit(rng);
+    if (trial % 5 == 0) weights[trial % detail::kStageOutputs] = 0.0;  // skipped outputs
+    Whole numbers[kNodeVariables];
+    Whole outputs[detail::kStageOutputs];
+    for (int j = 0; j < kNodeVariables; ++j) numbers[j] = Whole::variable(z[j], j);
+    detail::stage_outputs(stage, numbers, kappa, outputs);
+    Whole::Packed reference = Whole::Packed::Zero();
+    for (int o = 0; o < detail::kStageOutputs; ++o) reference += weights[o] * outputs[o].hessian;
+    double hessian[kNodeVariables * kNodeVariables];
+    by_parts.evaluate(stage, z.data(), kappa, weights, hessian);
+    int k = 0;
+    for (int i = 0; i < kNodeVariables; ++i) {
+      for (int j = i; j < kNodeVariables; ++j, ++k) {
+        const double expected = reference(k);
+        ASSERT_NEAR(hessian[i * kNodeVariables + j], expected,
+                    1e-10 * std::max(1.0, std::abs(expected)))
+            << "trial " << trial << " H(" << i << "," << j << ")";
+        ASSERT_EQ(hessian[i * kNodeVariables + j], hessian[j * kNodeVariables + i]);
       }
     }
   }

@@ -89,33 +89,44 @@ T jerk_penalty(const T& jerk, double comfort) {
   return 0.5 * (squared + squared * squared * squared);
 }
 
+// The running cost per second of travel, the integrand of J in time.
 template <class T>
-void stage_outputs(const StageParameters& p, const T* z, double kappa, T* out) {
-  space_dynamics(p.vehicle, z, kappa, out + kOutDynamics);
-
+T running_cost_rate(const StageParameters& p, const T* z) {
   const T a_y = z[kSpeed] * z[kYawRate];
   T sides[kEnvelopeSides];
   envelope_sides(p.rider, z[kAccel], a_y, sides);
   T envelope_cost(0.0);
-  for (int i = 0; i < kEnvelopeSides; ++i) {
-    envelope_cost += positive_quartic(sides[i]);
-    out[kOutEnvelope + i] = sides[i] - z[kEnvelopeExcess];
-  }
+  for (int i = 0; i < kEnvelopeSides; ++i) envelope_cost += positive_quartic(sides[i]);
+  return 1.0 + p.weights.envelope * envelope_cost +
+         p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
+                           jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
+         p.weights.excess * z[kEnvelopeExcess] + p.weights.adherence * z[kAdherenceExcess] +
+         p.weights.lane * z[kLaneExcess];
+}
+
+// The path constraints' left-hand sides (kPathConstraints values, from kOutEnvelope on).
+template <class T>
+void path_outputs(const StageParameters& p, const T* z, T* path) {
+  const T a_y = z[kSpeed] * z[kYawRate];
+  T sides[kEnvelopeSides];
+  envelope_sides(p.rider, z[kAccel], a_y, sides);
+  for (int i = 0; i < kEnvelopeSides; ++i) path[i] = sides[i] - z[kEnvelopeExcess];
   // A plan that must exceed adherence says so through its own slack instead of an infeasible
   // solve: the warning calls it IMMINENT with that reason.
   const T ax_ratio = z[kAccel] / p.friction.ax_max;
   const T ay_ratio = a_y / p.friction.ay_max;
-  out[kOutFriction] = ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kAdherenceExcess];
-  out[kOutLane] = z[kOffset] - z[kLaneExcess];
-  out[kOutLane + 1] = -z[kOffset] - z[kLaneExcess];
+  path[kOutFriction - kOutEnvelope] =
+      ax_ratio * ax_ratio + ay_ratio * ay_ratio - z[kAdherenceExcess];
+  path[kOutLane - kOutEnvelope] = z[kOffset] - z[kLaneExcess];
+  path[kOutLane - kOutEnvelope + 1] = -z[kOffset] - z[kLaneExcess];
+}
 
-  const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
+template <class T>
+void stage_outputs(const StageParameters& p, const T* z, double kappa, T* out) {
+  space_dynamics(p.vehicle, z, kappa, out + kOutDynamics);
   out[kOutCost] =
-      dt_ds * (1.0 + p.weights.envelope * envelope_cost +
-               p.weights.jerk * (jerk_penalty(z[kJerk], p.rider.jx_comfort) +
-                                 jerk_penalty(z[kYawJerk], p.rider.jpsi_comfort)) +
-               p.weights.excess * z[kEnvelopeExcess] + p.weights.adherence * z[kAdherenceExcess] +
-               p.weights.lane * z[kLaneExcess]);
+      time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa) * running_cost_rate(p, z);
+  path_outputs(p, z, out + kOutEnvelope);
 }
 
 }  // namespace aras::cw::detail

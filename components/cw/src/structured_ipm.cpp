@@ -249,7 +249,10 @@ bool StructuredIpm::factor(double delta_w) {
     n.coupling.setZero();
     n.coupling.topRows<kNodeVariables>() = after.a.topRows<kNodeStates>().transpose();
     n.factor.solve(n.coupling);
-    n.elimination.noalias() = after.a.topRows<kNodeStates>() * n.coupling.topRows<kNodeVariables>();
+    // Small fixed products: coefficient by coefficient (lazyProduct), not through Eigen's
+    // blocked matrix product, whose packing costs more than the product at these sizes.
+    n.elimination.noalias() =
+        after.a.topRows<kNodeStates>().lazyProduct(n.coupling.topRows<kNodeVariables>());
   }
   // A minimum's inertia: one positive eigenvalue per variable, one negative per constraint.
   return positive == dims_.variables && negative == kNodeStates * last + kTerminalConstraints;
@@ -285,7 +288,7 @@ bool StructuredIpm::newton_step(const NlpData& data, double mu, double min_delta
     const Vec7 sigma = n.nu.cwiseQuotient(n.s);
     const Vec7 r_c = n.values.segment<kPathConstraints>(kOutEnvelope) + n.s - n.path_upper;
     // The barriers' curvature: positive definite on the free variables.
-    barrier.noalias() = path.transpose() * sigma.asDiagonal() * path;
+    barrier.noalias() = path.transpose().lazyProduct(sigma.asDiagonal() * path);
 
     Vec13 gradient = n.weight * n.jacobian.row(kOutCost).transpose() +
                      path.transpose() * (mu * n.s.cwiseInverse() + sigma.cwiseProduct(r_c));

@@ -7,11 +7,12 @@
 // to one node). The KKT matrix is then block tridiagonal in (node, its interval's multipliers)
 // and is factored node after node, as a Riccati recursion does: each node's block plus the
 // curvature the defects to the nodes before add, and the interval's 10 x 10 multiplier block
-// (8 defects, the last interval with the 2 terminal rows). Every factor is a Cholesky, and they
-// all succeed exactly when the KKT matrix has the inertia of a minimum; when not, delta_w I is
-// added to the nodes' blocks as Ipopt does. As in Ipopt, the line search is a filter with the
-// fraction-to-boundary rule and the barrier parameter decreases monotonically. Every matrix is a
-// fixed-size Eigen block sized at construction: a solve allocates nothing.
+// (8 defects, the last interval with the 2 terminal rows). Each block is factored by two
+// Choleskys where it can be, by Bunch-Kaufman where not (kkt_block_factor.hpp); the blocks'
+// inertias add up to the KKT matrix's (Sylvester), and when that is not the inertia of a
+// minimum, delta_w I is added to the nodes' blocks as Ipopt does. As in Ipopt, the line search is a
+// filter with the fraction-to-boundary rule and the barrier parameter decreases monotonically.
+// Every matrix is a fixed-size Eigen block sized at construction: a solve allocates nothing.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -20,9 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include "kkt_block_factor.hpp"
 #include "ocp.hpp"
 #include "stage_derivatives.hpp"
-#include "symmetric_indefinite.hpp"
 
 namespace aras::cw::detail {
 
@@ -72,7 +73,7 @@ class StructuredIpm {
   using Mat13x10 = Eigen::Matrix<double, kNodeVariables, kRows>;
 
   static constexpr int kBlockMax = kNodeVariables + kRows;  // the last block's size
-  using BlockMatrix = SymmetricIndefiniteFactor::Matrix;
+  using BlockMatrix = KktBlockFactor::Matrix;
   using BlockVector = Eigen::Matrix<double, kBlockMax, 1>;
 
   // One node: its variables, bounds, path slacks and multipliers, and its block of the step.
@@ -88,7 +89,7 @@ class StructuredIpm {
     Vec13 rhs;        // its right-hand side
     int size = 0;     // of its KKT block: 13, 21, or 23 for the last [-]
     BlockMatrix kkt;  // (z_k, y_k-1[, terminal rows]) after eliminating the blocks before
-    SymmetricIndefiniteFactor factor;
+    KktBlockFactor factor;
     BlockVector solution;  // right-hand side, then the block's step
     Eigen::Matrix<double, kBlockMax, kNodeStates> coupling;       // block^-1 (A_k^T; 0)
     Eigen::Matrix<double, kNodeStates, kNodeStates> elimination;  // A_k (block^-1)_zz A_k^T

@@ -1,7 +1,7 @@
-// A small symmetric indefinite matrix factored by Bunch-Kaufman pivoting (LAPACK dsytrf), with
-// its inertia: the KKT blocks of the structured interior point (structured_ipm.hpp), whose
-// Hessian part need not be positive definite. Fixed storage: factoring and solving allocate
-// nothing.
+// A small symmetric indefinite matrix factored by Bunch-Kaufman diagonal pivoting, with its
+// inertia: the KKT blocks of the structured interior point (kkt_block_factor.hpp) whose Hessian
+// part is not positive definite along the defects. Fixed storage: factoring and solving
+// allocate nothing.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +33,6 @@ class SymmetricIndefiniteFactor {
 
   Matrix factor_;
   std::array<int, kMax> pivots_{};
-  std::array<double, 64 * kMax> work_{};
   int size_ = 0;
   int positive_ = 0;
   int negative_ = 0;

@@ -71,20 +71,31 @@ T time_per_metre(const T& speed, const T& offset, const T& heading, double kappa
   return (1.0 - offset * kappa) / (speed * cos(heading));
 }
 
+// The state's rate of change in time, dx/dt (8 values), at node variables z (the first
+// kModelVariables are read), with the heading's taken against a lane that does not turn: the
+// lane's own turning is a rate per metre, -kappa, that space_dynamics adds. Apart so that a
+// solver can differentiate the product dt/ds * dx/dt as one (its Hessian by parts).
+template <class T>
+void time_dynamics(const VehicleParameters& p, const T* z, T* dx_dt) {
+  using std::sin;
+  dx_dt[kRollRate] = roll_acceleration(p, z[kRollRate], z[kRoll], z[kYawRate], z[kSpeed]);
+  dx_dt[kRoll] = z[kRollRate];
+  dx_dt[kYawRate] = z[kYawAccel];
+  dx_dt[kYawAccel] = z[kYawJerk];
+  dx_dt[kSpeed] = z[kAccel];
+  dx_dt[kAccel] = z[kJerk];
+  dx_dt[kOffset] = z[kSpeed] * sin(z[kHeading]);
+  dx_dt[kHeading] = z[kYawRate];
+}
+
 // The space-domain state derivative dx/ds (8 values) at node variables z (the first kModelVariables
 // are read).
 template <class T>
 void space_dynamics(const VehicleParameters& p, const T* z, double kappa, T* dx_ds) {
-  using std::sin;
   const T dt_ds = time_per_metre(z[kSpeed], z[kOffset], z[kHeading], kappa);
-  dx_ds[kRollRate] = dt_ds * roll_acceleration(p, z[kRollRate], z[kRoll], z[kYawRate], z[kSpeed]);
-  dx_ds[kRoll] = dt_ds * z[kRollRate];
-  dx_ds[kYawRate] = dt_ds * z[kYawAccel];
-  dx_ds[kYawAccel] = dt_ds * z[kYawJerk];
-  dx_ds[kSpeed] = dt_ds * z[kAccel];
-  dx_ds[kAccel] = dt_ds * z[kJerk];
-  dx_ds[kOffset] = dt_ds * z[kSpeed] * sin(z[kHeading]);
-  dx_ds[kHeading] = dt_ds * z[kYawRate] - kappa;
+  time_dynamics(p, z, dx_ds);
+  for (int i = 0; i < kNodeStates; ++i) dx_ds[i] = dt_ds * dx_ds[i];
+  dx_ds[kHeading] = dx_ds[kHeading] - kappa;
 }
 
 // Steady turn on curvature kappa at speed u: yaw rate and the roll that balances it (Eq. 6 with
