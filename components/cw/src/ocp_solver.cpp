@@ -85,8 +85,11 @@ OcpSolve StructuredSolver::solve(bool warm_start, Deadline deadline) {
   settings.tolerance = options_.tolerance;
   settings.max_iterations = real_time ? options_.rti_iterations : options_.max_iterations;
   // As Ipopt's two applications: a small barrier from the shifted plan, a large one from a guess.
+  // Converging from the shifted plan, its point is kept further from the bounds than Ipopt's
+  // 1e-6: a rider off the last plan moves the optimum, and from 1e-6 the steps jam against the
+  // bounds (cw_planner_benchmark: the p99 of iterations down by a fifth to a third).
   settings.mu_init = warm_start ? 1e-5 : 0.1;
-  settings.bound_push = warm_start ? 1e-6 : 1e-2;
+  settings.bound_push = !warm_start ? 1e-2 : real_time ? 1e-6 : 1e-3;
   settings.deadline = deadline;
   const IpmReport report = ipm_.solve(data_, point_, settings);
   OcpSolve solve;
