@@ -1,6 +1,6 @@
 // The structured interior point's small factorizations: Bunch-Kaufman on symmetric indefinite
 // matrices, and the KKT block's three ways (dual side first, primal side first, Bunch-Kaufman),
-// each against a dense solve and the eigenvalues' signs.
+// each against a dense solve, a dense inverse and the eigenvalues' signs.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -139,6 +139,14 @@ TEST(KktBlockFactor, SolvesEachKindOfBlock) {
         KktBlockFactor factor;
         ASSERT_TRUE(factor.compute(embed(a), primal + dual));
         expect_solves(factor, a, rng);
+        // What eliminating the block leaves on the next one's rows: c (a^-1)_primal c^T.
+        const Eigen::Matrix<double, 8, KktBlockFactor::kPrimal> c =
+            Eigen::Matrix<double, 8, KktBlockFactor::kPrimal>::Random();
+        Eigen::Matrix<double, 8, 8> congruence;
+        factor.primal_inverse_congruence(c, congruence);
+        const Dense expected = c * a.inverse().topLeftCorner(primal, primal) * c.transpose();
+        EXPECT_LT((congruence - expected).lpNorm<Eigen::Infinity>(),
+                  1e-9 * (1.0 + expected.lpNorm<Eigen::Infinity>()));
       }
     }
   }

@@ -45,6 +45,39 @@ class KktBlockFactor {
     for (int c = 0; c < Columns; ++c) solve_column(b.col(c));
   }
 
+  // out = a (block^-1)_primal a^T, for a of kPrimal columns: what eliminating this block leaves
+  // on the rows of the next (the Riccati recursion's cost-to-go), from the factors themselves
+  // rather than by solving for a's rows.
+  template <class A, class Out>
+  void primal_inverse_congruence(const Eigen::MatrixBase<A>& a, Out& out) const {
+    constexpr int kRows = A::RowsAtCompileTime;
+    Eigen::Matrix<double, kPrimal, kRows> t = a.transpose();
+    if (path_ == Path::kGeneral) {
+      Eigen::Matrix<double, SymmetricIndefiniteFactor::kMax, kRows> x;
+      x.setZero();
+      x.template topRows<kPrimal>() = t;
+      general_.solve(x);
+      out.noalias() = a.lazyProduct(x.template topRows<kPrimal>());
+      return;
+    }
+    // Column by column, as in solve().
+    const auto& factor = path_ == Path::kDualFirst ? schur_primal_ : primal_;
+    for (int c = 0; c < kRows; ++c) {
+      auto column = t.col(c);
+      factor.matrixL().solveInPlace(column);
+    }
+    out.noalias() = t.transpose().lazyProduct(t);
+    if (path_ == Path::kDualFirst || dual_ == 0) return;  // (block^-1)_primal = Q^-1, or W^-1
+    // W^-1 - W^-1 B^T S^-1 B W^-1:  a W^-1 a^T - Z^T Z with Z = M^-1 V^T L^-1 a^T.
+    Eigen::Matrix<double, Eigen::Dynamic, kRows, Eigen::ColMajor, kMaxDual, kRows> z =
+        primal_coupling_.transpose().lazyProduct(t);
+    for (int c = 0; c < kRows; ++c) {
+      auto column = z.col(c);
+      schur_.matrixL().solveInPlace(column);
+    }
+    out.noalias() -= z.transpose().lazyProduct(z);
+  }
+
  private:
   enum class Path { kPrimalFirst, kDualFirst, kGeneral };
   using Primal = Eigen::Matrix<double, kPrimal, kPrimal>;

@@ -244,15 +244,9 @@ bool StructuredIpm::factor(double delta_w) {
     positive += n.factor.positive();
     negative += n.factor.negative();
     if (k == last) break;
-    // Eliminating this block: the coupling to the next block is A_k^T on (z_k, y_k).
-    const RowBlock& after = blocks_[static_cast<std::size_t>(k)];
-    n.coupling.setZero();
-    n.coupling.topRows<kNodeVariables>() = after.a.topRows<kNodeStates>().transpose();
-    n.factor.solve(n.coupling);
-    // Small fixed products: coefficient by coefficient (lazyProduct), not through Eigen's
-    // blocked matrix product, whose packing costs more than the product at these sizes.
-    n.elimination.noalias() =
-        after.a.topRows<kNodeStates>().lazyProduct(n.coupling.topRows<kNodeVariables>());
+    // Eliminating this block: it couples to the next through A_k^T on (z_k, y_k).
+    n.factor.primal_inverse_congruence(
+        blocks_[static_cast<std::size_t>(k)].a.topRows<kNodeStates>(), n.elimination);
   }
   // A minimum's inertia: one positive eigenvalue per variable, one negative per constraint.
   return positive == dims_.variables && negative == kNodeStates * last + kTerminalConstraints;
@@ -287,7 +281,8 @@ bool StructuredIpm::newton_step(const NlpData& data, double mu, double min_delta
     const Jac7 path = n.jacobian.middleRows<kPathConstraints>(kOutEnvelope);
     const Vec7 sigma = n.nu.cwiseQuotient(n.s);
     const Vec7 r_c = n.values.segment<kPathConstraints>(kOutEnvelope) + n.s - n.path_upper;
-    // The barriers' curvature: positive definite on the free variables.
+    // The barriers' curvature: positive definite on the free variables. A small fixed product,
+    // coefficient by coefficient (lazyProduct): Eigen's blocked product would pack it first.
     barrier.noalias() = path.transpose().lazyProduct(sigma.asDiagonal() * path);
 
     Vec13 gradient = n.weight * n.jacobian.row(kOutCost).transpose() +
@@ -352,8 +347,13 @@ bool StructuredIpm::newton_step(const NlpData& data, double mu, double min_delta
   for (int k = last; k >= 0; --k) {
     Node& n = nodes_[static_cast<std::size_t>(k)];
     if (k < last) {
+      // less block^-1 (A_k^T dy_k; 0), the next block's multipliers through the coupling
       const RowBlock& after = blocks_[static_cast<std::size_t>(k)];
-      n.solution.noalias() -= n.coupling * after.dy.head<kNodeStates>();
+      BlockVector coupled = BlockVector::Zero();
+      coupled.head<kNodeVariables>().noalias() =
+          after.a.topRows<kNodeStates>().transpose() * after.dy.head<kNodeStates>();
+      n.factor.solve(coupled);
+      n.solution -= coupled;
     }
     n.dx = n.solution.head<kNodeVariables>();
     if (k > 0) {

@@ -91,7 +91,6 @@ class StructuredIpm {
     BlockMatrix kkt;  // (z_k, y_k-1[, terminal rows]) after eliminating the blocks before
     KktBlockFactor factor;
     BlockVector solution;  // right-hand side, then the block's step
-    Eigen::Matrix<double, kBlockMax, kNodeStates> coupling;       // block^-1 (A_k^T; 0)
     Eigen::Matrix<double, kNodeStates, kNodeStates> elimination;  // A_k (block^-1)_zz A_k^T
   };
   // The defects of interval j (and, for the last, the terminal rows): A on node j, B on j + 1.

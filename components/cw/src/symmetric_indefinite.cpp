@@ -61,8 +61,7 @@ bool SymmetricIndefiniteFactor::compute(const Matrix& a, int size) {
     if (step == 1) {
       const double inverse = 1.0 / f(k, k);
       for (int j = k + 1; j < n; ++j) {
-        const double scaled = inverse * f(j, k);
-        for (int i = j; i < n; ++i) f(i, j) -= scaled * f(i, k);
+        f.col(j).segment(j, n - j) -= (inverse * f(j, k)) * f.col(k).segment(j, n - j);
       }
       for (int i = k + 1; i < n; ++i) f(i, k) *= inverse;
       pivots_[static_cast<std::size_t>(k)] = pivot;
@@ -75,7 +74,8 @@ bool SymmetricIndefiniteFactor::compute(const Matrix& a, int size) {
       for (int j = k + 2; j < n; ++j) {
         const double wk = d21 * (d11 * f(j, k) - f(j, k + 1));
         const double wk1 = d21 * (d22 * f(j, k + 1) - f(j, k));
-        for (int i = j; i < n; ++i) f(i, j) -= f(i, k) * wk + f(i, k + 1) * wk1;
+        f.col(j).segment(j, n - j) -=
+            wk * f.col(k).segment(j, n - j) + wk1 * f.col(k + 1).segment(j, n - j);
         f(j, k) = wk;
         f(j, k + 1) = wk1;
       }
@@ -101,19 +101,24 @@ void SymmetricIndefiniteFactor::solve(double* b, int columns) const {
   const int n = size_;
   for (int c = 0; c < columns; ++c) {
     double* x = b + c * kMax;
+    // The column's updates as Eigen segments: vectorised, as loops over raw pointers that may
+    // alias the factor are not.
+    Eigen::Map<Eigen::Matrix<double, kMax, 1>> column(x);
+    const auto below = [&f, n](int k, int from) { return f.col(k).segment(from, n - from); };
+    const auto rest = [&column, n](int from) { return column.segment(from, n - from); };
     // L D y = P b, forwards.
     for (int k = 0; k < n;) {
       const int pivot = pivots_[static_cast<std::size_t>(k)];
       if (pivot >= 0) {
         if (pivot != k) std::swap(x[k], x[pivot]);
-        for (int i = k + 1; i < n; ++i) x[i] -= f(i, k) * x[k];
+        rest(k + 1) -= x[k] * below(k, k + 1);
         x[k] /= f(k, k);
         k += 1;
         continue;
       }
       const int other = -pivot - 1;
       if (other != k + 1) std::swap(x[k + 1], x[other]);
-      for (int i = k + 2; i < n; ++i) x[i] -= f(i, k) * x[k] + f(i, k + 1) * x[k + 1];
+      rest(k + 2) -= x[k] * below(k, k + 2) + x[k + 1] * below(k + 1, k + 2);
       const double a21 = f(k + 1, k);
       const double a11 = f(k, k) / a21, a22 = f(k + 1, k + 1) / a21;
       const double denominator = a11 * a22 - 1.0;
@@ -125,13 +130,13 @@ void SymmetricIndefiniteFactor::solve(double* b, int columns) const {
     // L^T P x = y, backwards.
     for (int k = n - 1; k >= 0;) {
       const int pivot = pivots_[static_cast<std::size_t>(k)];
-      for (int i = k + 1; i < n; ++i) x[k] -= f(i, k) * x[i];
+      x[k] -= below(k, k + 1).dot(rest(k + 1));
       if (pivot >= 0) {
         if (pivot != k) std::swap(x[k], x[pivot]);
         k -= 1;
         continue;
       }
-      for (int i = k + 1; i < n; ++i) x[k - 1] -= f(i, k - 1) * x[i];
+      x[k - 1] -= below(k - 1, k + 1).dot(rest(k + 1));
       const int other = -pivot - 1;
       if (other != k) std::swap(x[k], x[other]);
       k -= 2;
