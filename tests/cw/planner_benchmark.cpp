@@ -2,9 +2,11 @@
 // the structured interior point converged (`fast`) and its real-time iterations (`rti`), each on
 // its own (no Ipopt fallback) and without time caps, so that a slow solve is measured, not cut.
 // Each benchmark replays one approach with one solver and reports median, p99 and max of the
-// solve time and iterations, the plans not OK, and how far its plans are from Ipopt's converged
-// optimum at the same step: the relative cost difference (median and max over the plans) and
-// the largest speed and roll difference over every node of every plan.
+// solve time and iterations of the warm-started plans (every plan but the first), the first
+// plan's, a cold solve from a guess as after start-up or a reset (cold_ms, cold_it), the plans
+// not OK, and how far its plans are from Ipopt's converged optimum at the same step: the
+// relative cost difference (median and max over the plans) and the largest speed and roll
+// difference over every node of every plan.
 //   build/tests/cw/cw_planner_benchmark [--benchmark_filter=Rti]
 // Approaches (25 m/s towards a 50 m radius curve at s = 300 m unless said):
 //   Approach10Hz   plans every 2.5 m (10 Hz) from 300 m to 30 m before the curve
@@ -124,11 +126,16 @@ void replay(benchmark::State& bench, const std::string& name, OcpSolverKind solv
     }
   }
   bench.counters["plans"] = static_cast<double>(times.size());
-  bench.counters["ms_median"] = percentile(times, 0.5);
-  bench.counters["ms_p99"] = percentile(times, 0.99);
-  bench.counters["ms_max"] = percentile(times, 1.0);
-  bench.counters["it_median"] = percentile(iterations, 0.5);
-  bench.counters["it_max"] = percentile(iterations, 1.0);
+  bench.counters["cold_ms"] = times.front();
+  bench.counters["cold_it"] = iterations.front();
+  const std::vector<double> warm_times(times.begin() + 1, times.end());
+  const std::vector<double> warm_iterations(iterations.begin() + 1, iterations.end());
+  bench.counters["ms_median"] = percentile(warm_times, 0.5);
+  bench.counters["ms_p99"] = percentile(warm_times, 0.99);
+  bench.counters["ms_max"] = percentile(warm_times, 1.0);
+  bench.counters["it_median"] = percentile(warm_iterations, 0.5);
+  bench.counters["it_p99"] = percentile(warm_iterations, 0.99);
+  bench.counters["it_max"] = percentile(warm_iterations, 1.0);
   bench.counters["not_ok"] = not_ok;
   bench.counters["cost_diff_pct_median"] = percentile(cost_differences, 0.5);
   bench.counters["cost_diff_pct_max"] = percentile(cost_differences, 1.0);
