@@ -1,8 +1,7 @@
-// Work run on a thread of the worker's own, with a stack of a size it chooses. The planner's
-// second-order automatic differentiation of the motorcycle model needs tens of KiB of stack
-// (each temporary carries a gradient and a Hessian, about 1 KB), which a small process limit
-// (ulimit -s 64, or a thread's default under it) does not leave: on the caller's stack it
-// crashed there.
+// Work run on a thread of the worker's own, with a stack of a size it chooses. The planner
+// (Ipopt and MUMPS, the second-order automatic differentiation of the motorcycle model, whose
+// temporaries each carry a gradient and a Hessian) needs more stack than a small process limit
+// (ulimit -s 64, or a thread's default under it) leaves: on the caller's stack it crashed there.
 #pragma once
 
 #include <pthread.h>

@@ -15,8 +15,8 @@ namespace aras::cw::detail {
 void stage_first_order(const StageParameters& stage, const double* z, double kappa, double* values,
                        double* jacobian);
 
-// One node's variables and outputs in second-order AD (about 22 KB): kept on the heap, made
-// once, so that a small stack (ulimit -s 64, a thread's) still solves and no Hessian allocates.
+// One node's pieces in second-order AD (about 12 KB): kept on the heap, made once, so that a
+// small stack (ulimit -s 64, a thread's) still solves and no Hessian allocates.
 struct SecondOrderNode;
 
 class StageHessian {
