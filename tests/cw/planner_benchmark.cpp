@@ -16,6 +16,7 @@
 //                  rider's 4), 10 Hz
 //   Adherence      32 m/s from 40 m to 10 m before a 60 m radius curve: no plan stays inside
 //                  the friction ellipse, 10 Hz
+//   PastEnvelope100Hz, Adherence100Hz   the same at 100 Hz, as the node replans with `fast`
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -62,9 +63,12 @@ std::vector<RecordedStep> recorded(const std::string& name) {
   if (name == "Last50m100Hz") return approach(25.0, curve, 250.0, 300.0, 0.25);
   if (name == "Fast36mps")
     return approach(36.0, testing::Curve{300.0, 200.0, 60.0, 40.0}, 0.0, 270.0, 3.6);
-  if (name == "PastEnvelope")
-    return approach(20.0, testing::Curve{0.0, 60.0, 200.0, 20.0}, 40.0, 80.0, 2.0);
-  return approach(32.0, testing::Curve{300.0, 60.0, 60.0, 30.0}, 260.0, 290.0, 3.2);
+  const bool sensor_rate = name.size() > 5 && name.compare(name.size() - 5, 5, "100Hz") == 0;
+  if (name.rfind("PastEnvelope", 0) == 0)
+    return approach(20.0, testing::Curve{0.0, 60.0, 200.0, 20.0}, 40.0, 80.0,
+                    sensor_rate ? 0.2 : 2.0);
+  return approach(32.0, testing::Curve{300.0, 60.0, 60.0, 30.0}, 260.0, 290.0,
+                  sensor_rate ? 0.32 : 3.2);
 }
 
 CwOptions options_for(OcpSolverKind solver) {
@@ -144,8 +148,8 @@ void replay(benchmark::State& bench, const std::string& name, OcpSolverKind solv
 }
 
 void register_all() {
-  for (const char* name :
-       {"Approach10Hz", "Last50m100Hz", "Fast36mps", "PastEnvelope", "Adherence"}) {
+  for (const char* name : {"Approach10Hz", "Last50m100Hz", "Fast36mps", "PastEnvelope", "Adherence",
+                           "PastEnvelope100Hz", "Adherence100Hz"}) {
     for (const auto& [label, solver] :
          {std::pair{"Ipopt", OcpSolverKind::kIpopt}, std::pair{"Fast", OcpSolverKind::kFast},
           std::pair{"Rti", OcpSolverKind::kRti}}) {
