@@ -40,6 +40,7 @@ aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 
 add_subdirectory(components)
 add_subdirectory(gateway)
+add_subdirectory(deploy/systemd)
 if(ARAS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,5 +1,5 @@
 # Core: the launch file (processes, order, readiness, output, variables). No DDS.
-add_library(aras_launch_core STATIC src/launch_file.cpp)
+add_library(aras_launch_core STATIC src/launch_file.cpp src/systemd_units.cpp)
 target_include_directories(aras_launch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aras_launch_core PUBLIC aras_config)
 target_link_libraries(aras_launch_core PRIVATE aras_warnings)

@@ -45,3 +45,8 @@ target_link_libraries(aras_runtime PUBLIC aras_config aras_idl fastrtps PkgConfi
 add_executable(aras-clock tools/aras_clock.cpp)
 target_link_libraries(aras-clock PRIVATE aras_runtime aras_warnings)
 install(TARGETS aras-clock RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Run before each systemd service starts: shared-memory files of dead processes out of /dev/shm.
+add_executable(aras-shm-clean tools/aras_shm_clean.cpp)
+target_link_libraries(aras-shm-clean PRIVATE aras_runtime aras_warnings)
+install(TARGETS aras-shm-clean RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,4 @@
-add_executable(launch_unit_tests launch_file_test.cpp)
+add_executable(launch_unit_tests launch_file_test.cpp systemd_units_test.cpp)
 target_link_libraries(launch_unit_tests PRIVATE aras_launch_core GTest::gtest_main aras_warnings)
 gtest_discover_tests(launch_unit_tests PROPERTIES TIMEOUT 60)
 

@@ -97,7 +97,7 @@ set_tests_properties(runtime.a_lost_instance_writer_is_named_by_readers PROPERTI
 # kill during the run would leave files this one did not expect.
 add_test(NAME runtime.shared_memory_of_killed_nodes_is_reclaimed
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/shm_cleanup_test.py
-                 $<TARGET_FILE:bus_probe>)
+                 $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-shm-clean>)
 set_tests_properties(runtime.shared_memory_of_killed_nodes_is_reclaimed PROPERTIES TIMEOUT 120
                      RUN_SERIAL TRUE ENVIRONMENT "ARAS_DOMAIN_ID=27")
 

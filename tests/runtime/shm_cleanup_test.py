@@ -1,13 +1,15 @@
 """Shared memory of killed participants is reclaimed: a node SIGKILLed ten times would leave its
 Fast DDS segment and port files in /dev/shm each time (about 0.5 MB, never reclaimed); every
 node removes those of dead processes when it starts, so repeated kills do not fill /dev/shm.
+aras-shm-clean (each systemd unit's ExecStartPre=) removes them too, and leaves a live node's.
 
-usage: shm_cleanup_test.py BUS_PROBE
+usage: shm_cleanup_test.py BUS_PROBE ARAS_SHM_CLEAN
 """
 
 import fcntl
 import os
 import signal
+import subprocess
 import sys
 import time
 
@@ -15,6 +17,13 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
 
 SHM = "/dev/shm"
+
+
+def live_files():
+    """Fast DDS files in /dev/shm whose owner holds its lock."""
+    return [name[:-3] for name in os.listdir(SHM)
+            if name.startswith("fastrtps_") and name.endswith("_el") and name[:-3] not in
+            stale_files()]
 
 
 def stale_files():
@@ -78,10 +87,34 @@ def main():
         check(cleaned, "the node says what it removed: %r" % probe.stderr_lines[-3:])
         print("after ten kills %d stale files (one kill leaves %d); the next node: %s"
               % (len(left), per_kill, cleaned[0]))
+        clean_beside(probe)
     finally:
         probe.stop()
 
 
+def clean_beside(probe):
+    """aras-shm-clean with a node alive: the dead one's files go, the live one's stay."""
+    check(probe.proc.poll() is None, "the publisher runs")
+    live = live_files()
+    check(live, "a live node holds its files")
+    start_and_kill()
+    time.sleep(1.1)
+    stale = stale_files()
+    check(stale, "a killed node left files")
+    run = subprocess.run([SHM_CLEAN], capture_output=True, text=True, timeout=10)
+    check(run.returncode == 0, "aras-shm-clean exit %d: %s" % (run.returncode, run.stderr))
+    check(not [name for name in stale if os.path.exists(os.path.join(SHM, name))],
+          "aras-shm-clean removed the dead node's files %r" % stale)
+    check(all(os.path.exists(os.path.join(SHM, name)) for name in live),
+          "aras-shm-clean left the live node's files %r" % live)
+    check(run.stdout.startswith("aras-shm-clean: removed ") and " 0 files" not in run.stdout,
+          "aras-shm-clean says what it removed: %r" % run.stdout)
+    bad = subprocess.run([SHM_CLEAN, "--min-age", "-1"], capture_output=True, text=True)
+    check(bad.returncode == 2 and bad.stderr.count("\n") == 1,
+          "a bad flag is one line and exit 2: %d %r" % (bad.returncode, bad.stderr))
+    print(run.stdout.strip() + "; %d live files kept" % len(live))
+
+
 if __name__ == "__main__":
-    PROBE = sys.argv[1]
+    PROBE, SHM_CLEAN = sys.argv[1:3]
     main()

@@ -1,5 +1,6 @@
 #include "aras/launch/launch_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace aras::launch {
@@ -96,6 +97,26 @@ LaunchPlan load_launch_file(const std::string& path,
     if (spec.main && have_main)
       throw runtime::ConfigError(p.where("main") + ": a second main process");
     have_main = have_main || spec.main;
+    if (p.has("after")) {
+      for (const std::string& before : p.texts("after")) {
+        const bool earlier = std::any_of(plan.processes.begin(), plan.processes.end(),
+                                         [&](const ProcessSpec& q) { return q.name == before; });
+        if (!earlier)
+          throw runtime::ConfigError(p.where("after") + ": '" + before +
+                                     "' is not a process earlier in the file");
+        spec.after.push_back(before);
+      }
+    } else if (!plan.processes.empty()) {
+      spec.after.push_back(plan.processes.back().name);
+    }
+    spec.nice = static_cast<int>(p.integer_or("nice", spec.nice, -20, 19));
+    spec.cpu_weight = static_cast<int>(p.integer_or("cpu_weight", spec.cpu_weight, 1, 10000));
+    spec.enabled = p.flag_or("enabled", spec.enabled);
+    spec.state_directory = p.text_or("state_directory", "");
+    if (spec.state_directory.find("..") != std::string::npos ||
+        (!spec.state_directory.empty() && spec.state_directory.front() == '/'))
+      throw runtime::ConfigError(p.where("state_directory") + ": '" + spec.state_directory +
+                                 "' is not a relative path under /var/lib");
     plan.processes.push_back(std::move(spec));
   }
   if (plan.processes.empty()) throw runtime::ConfigError(path + ": processes: none");

@@ -6,6 +6,7 @@
 // SIGTERM stops every process, last started first (SIGTERM, then SIGKILL after stop_timeout).
 // At the end one line per process: exit status, CPU time and peak memory.
 //   aras-launch FILE [--set NAME=VALUE]... [--bin DIR]... [--log-dir DIR]
+//   aras-launch FILE [--set NAME=VALUE]... --systemd DIR [--bindir DIR] [--source PATH]
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -18,6 +19,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "aras/launch/launch_file.hpp"
+#include "aras/launch/systemd_units.hpp"
 #include "aras/runtime/cli.hpp"
 #include "health_watch.hpp"
 
@@ -38,13 +41,17 @@ using aras::runtime::UserError;
 
 constexpr const char* kUsage =
     "usage: aras-launch FILE [--set NAME=VALUE]... [--bin DIR]... [--log-dir DIR]\n"
-    "Starts FILE's processes in order, each once the previous is ready; ends with the main one.";
+    "       aras-launch FILE [--set NAME=VALUE]... --systemd DIR [--bindir DIR] [--source PATH]\n"
+    "Starts FILE's processes in order, each once the previous is ready; ends with the main one.\n"
+    "With --systemd, writes one systemd service per process and aras.target instead.";
 
 struct Arguments {
   std::string file;
   std::vector<std::string> sets;
   std::vector<std::string> bins;
   std::string log_dir;
+  std::string systemd_dir;  // --systemd: write units here instead of running
+  SystemdOptions units;
 };
 
 struct Running {
@@ -316,6 +323,21 @@ class Launcher {
   std::unique_ptr<HealthWatch> health_;  // only when a process is ready by its health
 };
 
+int write_units(const LaunchPlan& plan, const Arguments& args) {
+  std::error_code error;
+  std::filesystem::create_directories(args.systemd_dir, error);
+  if (error) throw UserError("--systemd " + args.systemd_dir + ": " + error.message());
+  for (const UnitFile& unit : systemd_units(plan, args.units)) {
+    const std::string path = (std::filesystem::path(args.systemd_dir) / unit.name).string();
+    std::FILE* file = std::fopen(path.c_str(), "w");
+    if (file == nullptr) throw UserError(path + ": " + std::strerror(errno));
+    const bool written =
+        std::fwrite(unit.text.data(), 1, unit.text.size(), file) == unit.text.size();
+    if (std::fclose(file) != 0 || !written) throw std::runtime_error(path + ": write failed");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -326,6 +348,14 @@ int main(int argc, char** argv) {
   app->add_option("--bin", args.bins, "look for commands here first")->type_name("DIR");
   app->add_option("--log-dir", args.log_dir, "each logged process's output to DIR/NAME.log")
       ->type_name("DIR");
+  app->add_option("--systemd", args.systemd_dir,
+                  "write the file's systemd units to DIR and exit, instead of running it")
+      ->type_name("DIR");
+  app->add_option("--bindir", args.units.bindir,
+                  "the units' commands are installed here (default /usr/bin)")
+      ->type_name("DIR");
+  app->add_option("--source", args.units.source, "the launch file as the units name it")
+      ->type_name("PATH");
   return aras::runtime::run_cli(*app, argc, argv, [&] {
     std::map<std::string, std::string> overrides;
     for (const std::string& set : args.sets) {
@@ -335,6 +365,7 @@ int main(int argc, char** argv) {
       overrides[set.substr(0, equals)] = set.substr(equals + 1);
     }
     const LaunchPlan plan = load_launch_file(args.file, overrides);
+    if (!args.systemd_dir.empty()) return write_units(plan, args);
     return Launcher(plan, args).run();
   });
 }

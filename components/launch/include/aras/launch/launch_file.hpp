@@ -39,6 +39,19 @@ struct ProcessSpec {
   // The run ends when this process exits: with its status (0: success) once the others are
   // stopped. Exactly one process of a file is `main`, or none (the run lasts until a signal).
   bool main = false;
+  // Processes that start before this one: the launcher's file order already keeps them first;
+  // a systemd unit (systemd_units.hpp) is ordered After= them, so independent ones start
+  // together. Default: the process before it in the file, none for the first [-].
+  std::vector<std::string> after;
+  // As a service only (the launcher runs every process with its own priority): its CPU
+  // priority under load, systemd's Nice= [-] -20..19 and CPUWeight= [-] 1..10000, and whether
+  // aras.target starts it (false: installed, started only when enabled by hand).
+  int nice = 0;
+  int cpu_weight = 100;
+  bool enabled = true;
+  // As a service only: a directory under /var/lib it may write (systemd's StateDirectory=, made
+  // for it and owned by its user; everything else is read-only), "" for none [-].
+  std::string state_directory;
 };
 
 struct LaunchPlan {
@@ -49,10 +62,11 @@ struct LaunchPlan {
 
 // The file's keys: `variables` (NAME: default), `environment` (NAME: value), `stop_timeout`, and
 // `processes` (NAME: {command, args (a list), environment, ready: notify|started|health,
-// health_component, ready_states, ready_timeout, output: inherit|log, main}), started in the
-// file's order. `overrides` replace
-// variables' defaults (and may only name declared variables); a variable used but never given,
-// an unknown key or a second `main` throws runtime::ConfigError naming file and key.
+// health_component, ready_states, ready_timeout, output: inherit|log, main, after (a list of
+// processes earlier in the file), nice, cpu_weight, enabled, state_directory}), started in the
+// file's order. `overrides` replace variables' defaults (and may only name declared variables); a
+// variable used but never given, an unknown key or a second `main` throws runtime::ConfigError
+// naming file and key.
 LaunchPlan load_launch_file(const std::string& path,
                             const std::map<std::string, std::string>& overrides);
 
