@@ -36,6 +36,21 @@ set(ARAS_GENERATED_CONFIG_DIR ${CMAKE_BINARY_DIR}/config)
 set(ARAS_TOPIC_PROFILES ${ARAS_GENERATED_CONFIG_DIR}/dds/aras_topics.xml)
 set(ARAS_BUS_TABLE_MARKDOWN ${CMAKE_BINARY_DIR}/bus_table.md)
 
+# Where config/ is installed: decided when installing, so that any prefix (`cmake --install
+# --prefix P`, CPack's /usr) puts it where the installed binaries look (runtime/src/paths.cpp):
+# /etc/aras for /usr (GNUInstallDirs' rule), else P/etc/aras. Install rules name it relative to
+# the prefix (${ARAS_INSTALL_CONFIG_DIR}), install code as an absolute path (ARAS_CONFIG_PATH).
+install(CODE [[
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(ARAS_INSTALL_CONFIG_DIR "../etc/aras")
+    set(ARAS_CONFIG_PATH "/etc/aras")
+  else()
+    set(ARAS_INSTALL_CONFIG_DIR "etc/aras")
+    set(ARAS_CONFIG_PATH "${CMAKE_INSTALL_PREFIX}/etc/aras")
+  endif()
+]])
+set(ARAS_INSTALL_CONFIG_DIR "\${ARAS_INSTALL_CONFIG_DIR}")
+
 aras_add_idl_library(aras_idl ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 
 add_subdirectory(components)
@@ -48,6 +63,5 @@ if(ARAS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The binaries look for their configuration in CMAKE_INSTALL_FULL_SYSCONFDIR/aras as configured
-# (/etc/aras for a /usr prefix, GNUInstallDirs' rule), so it is installed there and nowhere else.
-install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras)
+install(DIRECTORY config/ DESTINATION ${ARAS_INSTALL_CONFIG_DIR})
+include(ArasPackage)

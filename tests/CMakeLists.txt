@@ -27,3 +27,10 @@ add_test(NAME packaging.packages_cover_what_the_build_uses
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/packages_test.py
                  ${CMAKE_SOURCE_DIR}/deploy/aras ${CMAKE_BINARY_DIR})
 set_tests_properties(packaging.packages_cover_what_the_build_uses PROPERTIES TIMEOUT 120)
+
+# The Debian package, built, inspected, installed into a fresh root and one node run from it.
+add_test(NAME packaging.debian_package_installs_and_runs
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/debian_package_test.py
+                 ${CMAKE_BINARY_DIR}/CPackConfig.cmake)
+set_tests_properties(packaging.debian_package_installs_and_runs PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ARAS_DOMAIN_ID=40")

@@ -9,9 +9,8 @@ target_link_libraries(aras_eval_core PRIVATE aras_warnings)
 add_executable(aras-eval tool/main.cpp tool/ride_log.cpp)
 include(GNUInstallDirs)
 target_compile_definitions(aras-eval PRIVATE
-  ARAS_EVAL_PLOT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot/aras_eval_plot.py"
-  ARAS_EVAL_PLOT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/aras/aras_eval_plot.py")
+  ARAS_EVAL_PLOT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/plot/aras_eval_plot.py")
 target_link_libraries(aras-eval PRIVATE aras_eval_core aras_mcap aras_idl aras_config)
 target_link_libraries(aras-eval PRIVATE aras_warnings)
 install(TARGETS aras-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS plot/aras_eval_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/aras)
+install(PROGRAMS plot/aras_eval_plot.py DESTINATION share/aras)  # where aras-eval looks

@@ -17,7 +17,7 @@ add_custom_command(
   DEPENDS aras-bus-codegen ${CMAKE_SOURCE_DIR}/idl/bus.yaml ${idl_files}
   COMMENT "aras-bus-codegen: bus table from idl/bus.yaml"
   VERBATIM)
-install(FILES ${ARAS_TOPIC_PROFILES} DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras/dds)
+install(FILES ${ARAS_TOPIC_PROFILES} DESTINATION ${ARAS_INSTALL_CONFIG_DIR}/dds)
 
 # aras_config: YAML loading, bus table, input freshness, JSON output, install paths; no DDS, so
 # component cores and tools may use it.
@@ -28,7 +28,6 @@ target_include_directories(aras_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                               ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(aras_config PUBLIC yaml-cpp nlohmann_json::nlohmann_json PRIVATE aras_warnings)
 target_compile_definitions(aras_config PRIVATE
-  ARAS_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_SYSCONFDIR}/aras"
   ARAS_SOURCE_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}"
   ARAS_GENERATED_CONFIG_DIR="${ARAS_GENERATED_CONFIG_DIR}")
 

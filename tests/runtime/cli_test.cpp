@@ -178,3 +178,21 @@ TEST(Cli, ConfigFileDefaultsToTheConfigDirectory) {
 }
 
 }  // namespace
+
+namespace aras::runtime {
+namespace {
+
+// An installed binary finds the configuration where `cmake --install` put it for its prefix; a
+// build-tree binary (not in a bin directory) has none and uses the source tree's.
+TEST(Paths, InstalledConfigurationIsBesideThePrefix) {
+  EXPECT_EQ(installed_config_dir("/usr/bin/aras-cw"), "/etc/aras");
+  EXPECT_EQ(installed_config_dir("/usr/local/bin/aras-cw"), "/usr/local/etc/aras");
+  EXPECT_EQ(installed_config_dir("/tmp/stage/opt/aras/bin/aras-hmi"),
+            "/tmp/stage/opt/aras/etc/aras");
+  EXPECT_EQ(installed_config_dir("/work/build/components/cw/aras-cw"), "");
+  EXPECT_EQ(install_prefix("/opt/aras/bin/aras-eval"), "/opt/aras");
+  EXPECT_EQ(install_prefix("/work/build/components/eval/aras-eval"), "");
+}
+
+}  // namespace
+}  // namespace aras::runtime

@@ -22,6 +22,7 @@
 #include "aras/runtime/cli.hpp"
 #include "aras/runtime/config.hpp"
 #include "aras/runtime/files.hpp"
+#include "aras/runtime/paths.hpp"
 #include "ride_log.hpp"
 
 extern char** environ;
@@ -42,10 +43,12 @@ struct Arguments {
   bool plots = true;
 };
 
-// The plotting script: the installation's when present, else the source tree's.
+// The plotting script: the installation's (PREFIX/share/aras) when installed, else the source
+// tree's.
 std::string plot_script() {
-  const std::string installed = ARAS_EVAL_PLOT_INSTALLED;
-  return std::filesystem::exists(installed) ? installed : ARAS_EVAL_PLOT_SOURCE;
+  const std::string prefix = aras::runtime::install_prefix(aras::runtime::this_executable());
+  const std::string installed = prefix + "/share/aras/aras_eval_plot.py";
+  return !prefix.empty() && std::filesystem::exists(installed) ? installed : ARAS_EVAL_PLOT_SOURCE;
 }
 
 void write_file(const std::string& dir, const std::string& name,
