@@ -18,3 +18,24 @@ add_test(NAME deploy.systemd_units_verify_and_are_confined
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.py
                  $<TARGET_FILE:aras-launch> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(deploy.systemd_units_verify_and_are_confined PROPERTIES TIMEOUT 300)
+
+# The chain split across two ECUs (network namespaces, a veth pair, UDPv4 only): a cut link shows
+# the curve warning UNAVAILABLE within 300 ms, a restored one brings it back within 2 s. Its own
+# mount namespace keeps the namespaces' /run/netns mounts to itself.
+add_test(NAME deploy.two_ecus_survive_a_cut_link
+         COMMAND unshare --mount --propagation private ${SYSTEM_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/multi_ecu_test.py
+                 $<TARGET_FILE:aras-ridesim> $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-fusion>
+                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-hmi>
+                 $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR})
+set_tests_properties(deploy.two_ecus_survive_a_cut_link PROPERTIES TIMEOUT 180
+                     ENVIRONMENT "ARAS_DOMAIN_ID=41")
+
+# Every component SIGKILLed in turn and restarted as systemd would: its dependants UNAVAILABLE
+# within 300 ms, the chain back within 2 s, the recorder's log without a gap of its own.
+add_test(NAME deploy.every_component_killed_and_restarted
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.py ${CMAKE_BINARY_DIR}
+                 ${ARAS_SOURCE_CONFIG_DIR} ${CMAKE_SOURCE_DIR}/tests/mcap/reader/check.mjs
+                 ${CMAKE_BINARY_DIR}/npm/node_modules)
+set_tests_properties(deploy.every_component_killed_and_restarted PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "ARAS_DOMAIN_ID=42")

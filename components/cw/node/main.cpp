@@ -149,28 +149,31 @@ int run(const ConfigNode& config) {
   const bool off_the_loop = node_options.clock != aras::runtime::ClockMode::kSim;
   aras::cw::StateInput state_now;  // this period's inputs, swapped in: their buffers are reused
   aras::cw::RoadInput road_now;
-  node.every(period, [&] {
-    state_now.freshness = freshness(have_state, state_input);
-    road_now.freshness = freshness(have_road, road_input);
-    to_core(state, road, state_now);
-    to_core(road, road_now);
-    if (node.job_running()) {
-      publish(function.overrun(node.now(), state_now, road_now));
-      return;
-    }
-    std::swap(state_in, state_now);
-    std::swap(road_in, road_now);
-    if (!off_the_loop) {
-      publish(function.step(node.now(), state_in, road_in));
-      return;
-    }
-    aras::cw::StepOutput out;
-    if (!function.prepare(state_in, road_in, out)) {
-      publish(out);
-      return;
-    }
-    node.start_job([&] { function.plan(); }, [&] { publish(function.finish(node.now())); });
-  });
+  node.every(
+      period,
+      [&] {
+        state_now.freshness = freshness(have_state, state_input);
+        road_now.freshness = freshness(have_road, road_input);
+        to_core(state, road, state_now);
+        to_core(road, road_now);
+        if (node.job_running()) {
+          publish(function.overrun(node.now(), state_now, road_now));
+          return;
+        }
+        std::swap(state_in, state_now);
+        std::swap(road_in, road_now);
+        if (!off_the_loop) {
+          publish(function.step(node.now(), state_in, road_in));
+          return;
+        }
+        aras::cw::StepOutput out;
+        if (!function.prepare(state_in, road_in, out)) {
+          publish(out);
+          return;
+        }
+        node.start_job([&] { function.plan(); }, [&] { publish(function.finish(node.now())); });
+      },
+      aras::runtime::Node::Tick::kAlsoWhenAnInputIsLost);
   return node.spin();
 }
 

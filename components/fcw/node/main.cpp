@@ -69,17 +69,20 @@ int run(const aras::runtime::ConfigNode& config) {
   auto& road = node.input(aras::bus::kRoadAhead, aras::runtime::Node::InputRole::kOptional);
   fcw::Inputs inputs;
   msg::Warning warning;
-  node.every(1.0 / options.rate, [&] {
-    to_core(radar, inputs.radar);
-    to_core(state, inputs.state);
-    to_core(road, inputs.road);
-    const fcw::StepOutput out = warning_function.step(node.now(), inputs);
-    aras::warning::to_idl(out.decision, msg::ARAS_FUNCTION_FRONTAL_COLLISION_WARNING, warning);
-    writer.publish(warning);
-    node.set_health(out.health.state, out.health.reason);
-    node.set_metric("required deceleration [m/s^2]", out.assessment.required_decel);
-    node.set_metric("target offset from the lane centre [m]", out.assessment.lateral_offset);
-  });
+  node.every(
+      1.0 / options.rate,
+      [&] {
+        to_core(radar, inputs.radar);
+        to_core(state, inputs.state);
+        to_core(road, inputs.road);
+        const fcw::StepOutput out = warning_function.step(node.now(), inputs);
+        aras::warning::to_idl(out.decision, msg::ARAS_FUNCTION_FRONTAL_COLLISION_WARNING, warning);
+        writer.publish(warning);
+        node.set_health(out.health.state, out.health.reason);
+        node.set_metric("required deceleration [m/s^2]", out.assessment.required_decel);
+        node.set_metric("target offset from the lane centre [m]", out.assessment.lateral_offset);
+      },
+      aras::runtime::Node::Tick::kAlsoWhenAnInputIsLost);
   return node.spin();
 }
 

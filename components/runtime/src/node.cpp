@@ -10,6 +10,7 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <utility>
 
 #include "aras/msg/healthPubSubTypes.h"
 #include "node_private.hpp"
@@ -192,13 +193,13 @@ bool Node::lockstep() const {
   return clock_.mode() == ClockMode::kLockstep || (owner_ && owner_->lockstep);
 }
 
-void Node::every(double period, std::function<void()> callback) {
+void Node::every(double period, std::function<void()> callback, Tick tick) {
   const auto period_ns = s_to_ns(period);
   if (period_ns <= 0) throw NodeError("every(): period must be > 0 s");
   // Simulated timers start on their grid at the first step (run_step()).
   const std::uint64_t first =
       clock_.simulated() ? 0 : monotonic_ns() + static_cast<std::uint64_t>(period_ns);
-  timers_.push_back({period_ns, first, std::move(callback)});
+  timers_.push_back({period_ns, first, std::move(callback), tick});
 }
 
 void Node::set_health(HealthState state, const std::string& reason) {
@@ -300,6 +301,7 @@ void Node::assess_inputs() {
     InputStatus status = subscriptions_[i]->monitor().status(now);
     status.silent_instances = subscriptions_[i]->silent_instances();
     InputStatus& last = last_inputs_[i];
+    if (required_[i] && status.stale && !last.stale) input_lost_ = true;
     const bool differs = status.stale != last.stale || status.reason != last.reason ||
                          status.received != last.received || status.writers != last.writers ||
                          status.silent_instances != last.silent_instances;
@@ -336,7 +338,13 @@ void Node::set_metric(const std::string& name, double value) {
 
 void Node::run_timers() {
   const std::uint64_t now = clock_.now_ns();
+  const bool input_lost = std::exchange(input_lost_, false) && !clock_.simulated();
   for (auto& timer : timers_) {
+    if (input_lost && timer.tick == Tick::kAlsoWhenAnInputIsLost && now < timer.next_ns) {
+      timer.callback();
+      if (stop_.load()) return;
+      continue;
+    }
     if (now < timer.next_ns) continue;
     // Keep the phase; after an overrun skip the missed ticks instead of bursting.
     timer.next_ns += static_cast<std::uint64_t>(timer.period_ns);

@@ -47,15 +47,18 @@ int run(const aras::runtime::ConfigNode& config) {
   auto& road = node.input(aras::bus::kRoadAhead);
   sa::Inputs inputs;
   msg::Warning warning;
-  node.every(1.0 / options.rate, [&] {
-    to_core(state, inputs.state);
-    to_core(road, inputs.road);
-    const sa::StepOutput out = alert.step(node.now(), inputs);
-    if (out.dropped) node.count_drop();
-    aras::warning::to_idl(out.decision, msg::ARAS_FUNCTION_SPEED_ALERT, warning);
-    writer.publish(warning);
-    node.set_health(out.health.state, out.health.reason);
-  });
+  node.every(
+      1.0 / options.rate,
+      [&] {
+        to_core(state, inputs.state);
+        to_core(road, inputs.road);
+        const sa::StepOutput out = alert.step(node.now(), inputs);
+        if (out.dropped) node.count_drop();
+        aras::warning::to_idl(out.decision, msg::ARAS_FUNCTION_SPEED_ALERT, warning);
+        writer.publish(warning);
+        node.set_health(out.health.state, out.health.reason);
+      },
+      aras::runtime::Node::Tick::kAlsoWhenAnInputIsLost);
   return node.spin();
 }
 

@@ -112,9 +112,15 @@ class Node {
                                                SerializedSubscription::Callback on_sample,
                                                InputRole role = InputRole::kOptional);
 
+  // When else a periodic callback runs. kAlsoWhenAnInputIsLost: on the wall clock also at once
+  // when a required input goes stale (deadline missed, writer lost), so that a function says
+  // UNAVAILABLE within the input's deadline or lease rather than up to a period later; the
+  // period's phase is kept. In simulated time only on the period's grid, as every step is.
+  enum class Tick { kPeriodic, kAlsoWhenAnInputIsLost };
+
   // Runs `callback` every `period` seconds of the node's clock on the spin() thread, first after
   // one period (simulated: on the period's grid from 0).
-  void every(double period, std::function<void()> callback);
+  void every(double period, std::function<void()> callback, Tick tick = Tick::kPeriodic);
 
   // From any thread: runs `task` on the spin() thread at its next turn (before its timers).
   void post(std::function<void()> task);
@@ -166,6 +172,7 @@ class Node {
     std::int64_t period_ns;
     std::uint64_t next_ns;
     std::function<void()> callback;
+    Tick tick;
   };
   struct HealthWriter;
   struct SimulatedTime;
@@ -233,6 +240,7 @@ class Node {
   std::vector<InputStatus> last_inputs_;
   std::vector<bool> required_;  // per subscription: counts for the health state
   std::vector<Timer> timers_;
+  bool input_lost_ = false;  // a required input went stale since the last run_timers() [-]
   std::uint64_t next_health_ns_ = 0;
   std::vector<Channel> sent_channels_, received_channels_;  // lockstep outside DDS
 

@@ -1,0 +1,172 @@
+"""Every component killed in turn (SIGKILL) during the demo ride on the wall clock and restarted half a
+second later, as systemd's Restart=on-failure with RestartSec=500ms would: the functions that
+depend on the killed one are shown UNAVAILABLE by the HMI within 300 ms (the recorder and the
+HMI itself have no dependants on the bus: the HMI's commands stop and resume), and within 2 s of
+the restart every function is available again. The recorder, killed last and restarted into a
+second file, received the simulator's clock without a gap through all the other kills, and the
+vehicle state with exactly the two gaps of its producers' outages (gateway, fusion), each shorter
+than the outage and the recovery together.
+
+usage: faults_test.py BUILD_DIR CONFIG_DIR CHECK_MJS NODE_MODULES
+"""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+from process_harness import Process, check  # noqa: E402
+
+BUILD, CONFIG, CHECK, NODE_MODULES = sys.argv[1:5]
+CAN = "udp-multicast://239.74.163.32:43214"
+FUNCTIONS = ["ARAS_FUNCTION_CURVE_WARNING", "ARAS_FUNCTION_SPEED_ALERT",
+             "ARAS_FUNCTION_FRONTAL_COLLISION_WARNING"]
+CW, SA, FCW = FUNCTIONS
+UNAVAILABLE_WITHIN = 0.3  # [s]
+RESTART_DELAY = 0.5       # [s] RestartSec= of the units
+RECOVERY_WITHIN = 2.0     # [s]
+# In the order killed: the process, the functions its death makes UNAVAILABLE.
+KILLS = [("gateway", [CW, SA, FCW]), ("fusion", [CW, SA, FCW]), ("road", [CW, SA]),
+         ("cw", [CW]), ("speed_alert", [SA]), ("fcw", [FCW]), ("hmi", []), ("record", [])]
+
+
+def binary(component, name):
+    return os.path.join(BUILD, "gateway" if component == "gateway" else "components/" + component,
+                        name)
+
+
+def command(name, recording):
+    if name == "gateway":
+        return [binary("gateway", "aras-gateway"), "--config",
+                os.path.join(CONFIG, "can", "gateway.yaml"), "--can", CAN]
+    if name == "record":
+        return [binary("record", "aras-record"), "--output", recording]
+    tool = {"fusion": "aras-fusion", "road": "aras-road-node", "cw": "aras-cw",
+            "speed_alert": "aras-speed-alert", "fcw": "aras-fcw", "hmi": "aras-hmi"}[name]
+    directory = {"road": "road", "speed_alert": "speed_alert"}.get(name, name)
+    return [binary(directory, tool)]
+
+
+def map_args():
+    return ["--set", "map=" + os.path.join(CONFIG, "maps", "demo_curves.xodr")]
+
+
+def start(name, recording):
+    args = command(name, recording)
+    if name in ("fusion", "road"):
+        args += map_args()
+    return Process(args, name=name)
+
+
+def next_command(echo, deadline):
+    while time.monotonic() < deadline:
+        line = echo.next_line(deadline - time.monotonic())
+        if line and line.startswith("{"):
+            return json.loads(line), time.monotonic()
+    return None, None
+
+
+def wait_for(echo, predicate, timeout, what):
+    deadline = time.monotonic() + timeout
+    while True:
+        shown, arrived = next_command(echo, deadline)
+        check(shown is not None, "no HMI command with %s within %.1f s" % (what, timeout))
+        if predicate(shown):
+            return shown, arrived
+
+
+def all_available(c):
+    return not any(f in c["unavailable"] for f in FUNCTIONS)
+
+
+def decoded(recording, topic):
+    """Log times [s] of `topic`'s messages in `recording`, by Foxglove's reader."""
+    # Beside node_modules, where Node resolves its imports; a name of its own (other tests copy
+    # the checker too).
+    checker = os.path.join(os.path.dirname(NODE_MODULES), "faults_check.mjs")
+    shutil.copyfile(CHECK, checker)
+    result = subprocess.run(["node", checker, recording, "--decode", topic], capture_output=True,
+                            text=True, timeout=120)
+    check(result.returncode == 0, "reading %s: %s" % (recording, result.stderr.strip()))
+    return [int(json.loads(line)["logTime"]) * 1e-9 for line in result.stdout.splitlines()]
+
+
+def gaps(times, longer_than):
+    return [b - a for a, b in zip(times, times[1:]) if b - a > longer_than]
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        first, second = os.path.join(tmp, "first.mcap"), os.path.join(tmp, "second.mcap")
+        echo = Process([binary("topic", "aras-topic"), "echo", "aras/hmi/command", "--json",
+                        "--count", "1000000"])
+        running = {}
+        for name, _ in KILLS:
+            running[name] = start(name, first)
+        sim = Process([binary("ridesim", "aras-ridesim"), "--scenario",
+                       os.path.join(CONFIG, "scenarios", "demo.yaml"),
+                       "--clock", "real", "--can", CAN, "--duration", "44"], name="ridesim")
+        report = []
+        try:
+            wait_for(echo, all_available, 12.0, "every function available")
+            for name, dependants in KILLS:
+                time.sleep(0.5)
+                killed = time.monotonic()
+                running[name].signal(signal.SIGKILL)
+                running[name].wait(5)
+                if dependants:
+                    shown, arrived = wait_for(
+                        echo, lambda c: all(f in c["unavailable"] for f in dependants),
+                        2.0, "%s unavailable after %s died" % (dependants, name))
+                    lost = arrived - killed
+                    check(lost <= UNAVAILABLE_WITHIN, "%s killed: %s UNAVAILABLE after %.0f ms "
+                          "(\"%s\")" % (name, dependants, lost * 1e3, shown["reason"]))
+                time.sleep(max(0.0, killed + RESTART_DELAY - time.monotonic()))
+                restarted = time.monotonic()
+                running[name] = start(name, second if name == "record" else first)
+                _, arrived = wait_for(echo, all_available, 5.0,
+                                      "every function available after %s restarted" % name)
+                back = arrived - restarted
+                check(back <= RECOVERY_WITHIN,
+                      "%s restarted: every function available after %.2f s" % (name, back))
+                report.append("%s: %s, back %.2f s" % (
+                    name, "unavailable %.0f ms" % (lost * 1e3) if dependants else "no dependant",
+                    back))
+            code = sim.proc.wait(60)
+            check(code == 0, "aras-ridesim exit %d: %s" % (code, sim.stderr_lines[-3:]))
+        except AssertionError:
+            for process in [sim, echo] + list(running.values()):
+                print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-3:])))
+            raise
+        finally:
+            for process in [sim] + list(running.values())[::-1] + [echo]:
+                process.stop()
+        print("; ".join(report))
+
+        recovered = os.path.join(tmp, "first_recovered.mcap")
+        result = subprocess.run([binary("record", "aras-record"), "--recover", first, "--output",
+                                 recovered], capture_output=True, text=True)
+        check(result.returncode == 0, "recovering the killed recorder's file: %s" % result.stderr)
+        # The simulator's clock: the one stream no kill interrupts (its truth, written on the
+        # simulated clock without a DDS deadline, does not match a wall-clock reader's).
+        ticks = decoded(recovered, "aras/clock")
+        check(len(ticks) > 300, "the clock recorded: %d samples" % len(ticks))
+        tick_gaps = gaps(ticks, 0.1)
+        check(not tick_gaps, "the clock without a gap through the kills: %r" % tick_gaps)
+        state_gaps = gaps(decoded(recovered, "aras/state/vehicle"), 0.1)
+        check(len(state_gaps) == 2 and all(g < RESTART_DELAY + RECOVERY_WITHIN for g in state_gaps),
+              "the vehicle state's two gaps, gateway's and fusion's: %r" % state_gaps)
+        check(len(decoded(second, "aras/clock")) > 100, "the restarted recorder records")
+        print("recording: %d clock ticks, longest gap %.0f ms; vehicle state gaps %s s"
+              % (len(ticks), 1e3 * max(b - a for a, b in zip(ticks, ticks[1:])),
+                 ", ".join("%.2f" % g for g in state_gaps)))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
