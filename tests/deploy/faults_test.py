@@ -20,7 +20,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import Process, check, wait_for_json  # noqa: E402
 
 BUILD, CONFIG, CHECK, NODE_MODULES = sys.argv[1:5]
 CAN = "udp-multicast://239.74.163.32:43214"
@@ -63,23 +63,6 @@ def start(name, recording):
     return Process(args, name=name)
 
 
-def next_command(echo, deadline):
-    while time.monotonic() < deadline:
-        line = echo.next_line(deadline - time.monotonic())
-        if line and line.startswith("{"):
-            return json.loads(line), time.monotonic()
-    return None, None
-
-
-def wait_for(echo, predicate, timeout, what):
-    deadline = time.monotonic() + timeout
-    while True:
-        shown, arrived = next_command(echo, deadline)
-        check(shown is not None, "no HMI command with %s within %.1f s" % (what, timeout))
-        if predicate(shown):
-            return shown, arrived
-
-
 def all_available(c):
     return not any(f in c["unavailable"] for f in FUNCTIONS)
 
@@ -97,7 +80,21 @@ def decoded(recording, topic):
 
 
 def gaps(times, longer_than):
-    return [b - a for a, b in zip(times, times[1:]) if b - a > longer_than]
+    """(start, end) of each pause between consecutive samples longer than `longer_than` [s]."""
+    return [(a, b) for a, b in zip(times, times[1:]) if b - a > longer_than]
+
+
+def unexplained(pauses, outages):
+    """The pauses that do not fall within an outage (killed, restarted + recovery) [s]."""
+    return [(a, b) for a, b in pauses
+            if not any(start - 0.05 <= a and b <= end for start, end in outages)]
+
+
+def when(start, end, outages):
+    """A pause, placed after the last kill before it."""
+    before = [(o[0], n) for n, o in outages.items() if o[0] <= start]
+    killed, name = max(before) if before else (start, "first")
+    return "%.2f s, %.2f s after the %s kill" % (end - start, start - killed, name)
 
 
 def main():
@@ -112,15 +109,16 @@ def main():
                        os.path.join(CONFIG, "scenarios", "demo.yaml"),
                        "--clock", "real", "--can", CAN, "--duration", "44"], name="ridesim")
         report = []
+        outages = {}  # name -> (killed, restarted + recovery) [Unix s, the recorder's log time]
         try:
-            wait_for(echo, all_available, 12.0, "every function available")
+            wait_for_json(echo, all_available, 12.0, "every function available")
             for name, dependants in KILLS:
                 time.sleep(0.5)
-                killed = time.monotonic()
+                killed, killed_unix = time.monotonic(), time.time()
                 running[name].signal(signal.SIGKILL)
                 running[name].wait(5)
                 if dependants:
-                    shown, arrived = wait_for(
+                    shown, arrived = wait_for_json(
                         echo, lambda c: all(f in c["unavailable"] for f in dependants),
                         2.0, "%s unavailable after %s died" % (dependants, name))
                     lost = arrived - killed
@@ -128,9 +126,10 @@ def main():
                           "(\"%s\")" % (name, dependants, lost * 1e3, shown["reason"]))
                 time.sleep(max(0.0, killed + RESTART_DELAY - time.monotonic()))
                 restarted = time.monotonic()
+                outages[name] = (killed_unix, time.time() + RECOVERY_WITHIN)
                 running[name] = start(name, second if name == "record" else first)
-                _, arrived = wait_for(echo, all_available, 5.0,
-                                      "every function available after %s restarted" % name)
+                _, arrived = wait_for_json(echo, all_available, 5.0,
+                                           "every function available after %s restarted" % name)
                 back = arrived - restarted
                 check(back <= RECOVERY_WITHIN,
                       "%s restarted: every function available after %.2f s" % (name, back))
@@ -159,8 +158,10 @@ def main():
         tick_gaps = gaps(ticks, 0.1)
         check(not tick_gaps, "the clock without a gap through the kills: %r" % tick_gaps)
         state_gaps = gaps(decoded(recovered, "aras/state/vehicle"), 0.1)
-        check(len(state_gaps) == 2 and all(g < RESTART_DELAY + RECOVERY_WITHIN for g in state_gaps),
-              "the vehicle state's two gaps, gateway's and fusion's: %r" % state_gaps)
+        stray = unexplained(state_gaps, [outages["gateway"], outages["fusion"]])
+        check(not stray, "the vehicle state paused only while gateway or fusion were down: %s" %
+              ", ".join(when(a, b, outages) for a, b in stray))
+        state_gaps = [b - a for a, b in state_gaps]
         check(len(decoded(second, "aras/clock")) > 100, "the restarted recorder records")
         print("recording: %d clock ticks, longest gap %.0f ms; vehicle state gaps %s s"
               % (len(ticks), 1e3 * max(b - a for a, b in zip(ticks, ticks[1:])),

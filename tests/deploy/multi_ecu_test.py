@@ -11,7 +11,6 @@ usage: multi_ecu_test.py ARAS_RIDESIM ARAS_GATEWAY ARAS_FUSION ARAS_ROAD_NODE AR
                          ARAS_TOPIC CONFIG_DIR
 """
 
-import json
 import os
 import re
 import subprocess
@@ -20,7 +19,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import Process, check, wait_for_json  # noqa: E402
 
 RIDESIM, GATEWAY, FUSION, ROAD, CW, HMI, TOPIC, CONFIG = sys.argv[1:9]
 CAN = "udp-multicast://239.74.163.31:43212"  # on ECU A's loopback only
@@ -92,23 +91,6 @@ def on(host, args, profile):
                    name=os.path.basename(args[0]) + "@" + host)
 
 
-def next_command(echo, deadline):
-    while time.monotonic() < deadline:
-        line = echo.next_line(deadline - time.monotonic())
-        if line and line.startswith("{"):
-            return json.loads(line), time.monotonic()
-    return None, None
-
-
-def wait_for(echo, predicate, timeout, what):
-    deadline = time.monotonic() + timeout
-    while True:
-        command, arrived = next_command(echo, deadline)
-        check(command is not None, "no command with %s within %.1f s" % (what, timeout))
-        if predicate(command):
-            return command, arrived
-
-
 def cw_unavailable(c):
     return "ARAS_FUNCTION_CURVE_WARNING" in c["unavailable"]
 
@@ -131,19 +113,19 @@ def main():
                            os.path.join(CONFIG, "scenarios", "fig7_constant_speed.yaml"),
                            "--clock", "real", "--can", CAN, "--duration", "16"], profile["a"])
             processes.append(sim)
-            wait_for(echo, lambda c: not cw_unavailable(c) and c["icon"] == "HMI_ICON_OFF", 12.0,
-                     "the curve warning on B fed from A, nothing shown on the straight")
+            wait_for_json(echo, lambda c: not cw_unavailable(c) and c["icon"] == "HMI_ICON_OFF",
+                          12.0, "the curve warning on B fed from A, nothing shown on the straight")
             time.sleep(0.5)
             cut = time.monotonic()
             ip("-n", NAMESPACE["a"], "link", "set", VETH["a"], "down")
-            shown, arrived = wait_for(echo, cw_unavailable, 2.0, "curve_warning unavailable")
+            shown, arrived = wait_for_json(echo, cw_unavailable, 2.0, "curve_warning unavailable")
             lost = arrived - cut
             check(lost <= 0.3, "UNAVAILABLE shown %.0f ms after the cut" % (lost * 1e3))
             time.sleep(1.0)  # past the participants' 0.5 s lease: they lose each other
             restored = time.monotonic()
             ip("-n", NAMESPACE["a"], "link", "set", VETH["a"], "up")
-            _, arrived = wait_for(echo, lambda c: not cw_unavailable(c), 5.0,
-                                  "the curve warning back")
+            _, arrived = wait_for_json(echo, lambda c: not cw_unavailable(c), 5.0,
+                                       "the curve warning back")
             back = arrived - restored
             check(back <= 2.0, "the curve warning back %.2f s after the link" % back)
             code = sim.proc.wait(30)

@@ -15,28 +15,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check  # noqa: E402
+from process_harness import Process, check, wait_for_json  # noqa: E402
 
 RIDESIM, GATEWAY, FUSION, ROAD, CW, HMI, TOPIC, CONFIG = sys.argv[1:9]
 CAN = "udp-multicast://239.74.163.6:43181"
-
-
-def next_command(echo, deadline):
-    """The next aras/hmi/command sample and when it arrived [monotonic s], or None."""
-    while time.monotonic() < deadline:
-        line = echo.next_line(deadline - time.monotonic())
-        if line and line.startswith("{"):
-            return json.loads(line), time.monotonic()
-    return None, None
-
-
-def wait_for(echo, predicate, timeout, what):
-    deadline = time.monotonic() + timeout
-    while True:
-        command, arrived = next_command(echo, deadline)
-        check(command is not None, "no command with %s within %.1f s" % (what, timeout))
-        if predicate(command):
-            return command, arrived
 
 
 def cw_unavailable(c):
@@ -54,19 +36,19 @@ def main():
                    "--clock", "real", "--can", CAN, "--duration", "14"])
     try:
         # The unavailable icon of the start-up stays its minimum display time, then goes.
-        wait_for(echo, lambda c: not cw_unavailable(c) and c["icon"] == "HMI_ICON_OFF", 10.0,
-                 "the curve warning heard and nothing shown on the straight")
+        wait_for_json(echo, lambda c: not cw_unavailable(c) and c["icon"] == "HMI_ICON_OFF",
+                      10.0, "the curve warning heard and nothing shown on the straight")
         time.sleep(0.5)
         killed = time.monotonic()
         cw.proc.send_signal(signal.SIGKILL)
-        shown, arrived = wait_for(echo, cw_unavailable, 2.0, "curve_warning unavailable")
+        shown, arrived = wait_for_json(echo, cw_unavailable, 2.0, "curve_warning unavailable")
         lost = arrived - killed
         check(shown["icon"] == "HMI_ICON_SYSTEM_UNAVAILABLE", "the unavailable icon: %r" % shown)
         check("curve_warning" in shown["reason"], "named: %r" % shown["reason"])
         check(lost <= 0.3, "shown %.0f ms after the kill" % (lost * 1e3))
         restarted = time.monotonic()
         cw = Process([CW])
-        _, arrived = wait_for(echo, lambda c: not cw_unavailable(c), 5.0, "the new cw heard")
+        _, arrived = wait_for_json(echo, lambda c: not cw_unavailable(c), 5.0, "the new cw heard")
         back = arrived - restarted
         check(back <= 2.0, "picked up %.2f s after the restart" % back)
         code = sim.proc.wait(30)

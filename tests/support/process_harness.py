@@ -106,6 +106,27 @@ def check(condition, message):
         raise AssertionError(message)
 
 
+def next_json(process, deadline):
+    """The next JSON line of `process`'s stdout and when it arrived [monotonic s], or (None,
+    None) at `deadline` [monotonic s]."""
+    while time.monotonic() < deadline:
+        line = process.next_line(deadline - time.monotonic())
+        if line and line.startswith("{"):
+            return json.loads(line), time.monotonic()
+    return None, None
+
+
+def wait_for_json(process, predicate, timeout, what):
+    """The first JSON line of `process`'s stdout satisfying `predicate` and when it arrived, or
+    fails naming `what` after `timeout` [s]."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value, arrived = next_json(process, deadline)
+        check(value is not None, "%s: no line with %s within %.1f s" % (process.name, what, timeout))
+        if predicate(value):
+            return value, arrived
+
+
 def sim_run(clock, participants, duration, real_time_factor, timeout=600):
     """Runs `participants` in simulated time (node.clock: sim) under `clock` publishing steps
     at `real_time_factor` without waiting for anyone, and returns the recorder's JSON lines and
