@@ -39,3 +39,11 @@ add_test(NAME deploy.every_component_killed_and_restarted
                  ${CMAKE_BINARY_DIR}/npm/node_modules)
 set_tests_properties(deploy.every_component_killed_and_restarted PROPERTIES TIMEOUT 300
                      ENVIRONMENT "ARAS_DOMAIN_ID=42")
+
+# Every component started last once (until then its dependants UNAVAILABLE, the rest running),
+# then the CAN bus silent: every function UNAVAILABLE within 300 ms.
+add_test(NAME deploy.every_component_started_last_and_a_silent_can_bus
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/start_order_test.py ${CMAKE_BINARY_DIR}
+                 ${ARAS_SOURCE_CONFIG_DIR})
+set_tests_properties(deploy.every_component_started_last_and_a_silent_can_bus PROPERTIES
+                     TIMEOUT 300 ENVIRONMENT "ARAS_DOMAIN_ID=43")

@@ -20,51 +20,13 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check, wait_for_json  # noqa: E402
+from aras_chain import COMPONENTS, Chain, all_available  # noqa: E402
+from process_harness import check, wait_for_json  # noqa: E402
 
 BUILD, CONFIG, CHECK, NODE_MODULES = sys.argv[1:5]
-CAN = "udp-multicast://239.74.163.32:43214"
-FUNCTIONS = ["ARAS_FUNCTION_CURVE_WARNING", "ARAS_FUNCTION_SPEED_ALERT",
-             "ARAS_FUNCTION_FRONTAL_COLLISION_WARNING"]
-CW, SA, FCW = FUNCTIONS
 UNAVAILABLE_WITHIN = 0.3  # [s]
 RESTART_DELAY = 0.5       # [s] RestartSec= of the units
 RECOVERY_WITHIN = 2.0     # [s]
-# In the order killed: the process, the functions its death makes UNAVAILABLE.
-KILLS = [("gateway", [CW, SA, FCW]), ("fusion", [CW, SA, FCW]), ("road", [CW, SA]),
-         ("cw", [CW]), ("speed_alert", [SA]), ("fcw", [FCW]), ("hmi", []), ("record", [])]
-
-
-def binary(component, name):
-    return os.path.join(BUILD, "gateway" if component == "gateway" else "components/" + component,
-                        name)
-
-
-def command(name, recording):
-    if name == "gateway":
-        return [binary("gateway", "aras-gateway"), "--config",
-                os.path.join(CONFIG, "can", "gateway.yaml"), "--can", CAN]
-    if name == "record":
-        return [binary("record", "aras-record"), "--output", recording]
-    tool = {"fusion": "aras-fusion", "road": "aras-road-node", "cw": "aras-cw",
-            "speed_alert": "aras-speed-alert", "fcw": "aras-fcw", "hmi": "aras-hmi"}[name]
-    directory = {"road": "road", "speed_alert": "speed_alert"}.get(name, name)
-    return [binary(directory, tool)]
-
-
-def map_args():
-    return ["--set", "map=" + os.path.join(CONFIG, "maps", "demo_curves.xodr")]
-
-
-def start(name, recording):
-    args = command(name, recording)
-    if name in ("fusion", "road"):
-        args += map_args()
-    return Process(args, name=name)
-
-
-def all_available(c):
-    return not any(f in c["unavailable"] for f in FUNCTIONS)
 
 
 def decoded(recording, topic):
@@ -100,19 +62,15 @@ def when(start, end, outages):
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         first, second = os.path.join(tmp, "first.mcap"), os.path.join(tmp, "second.mcap")
-        echo = Process([binary("topic", "aras-topic"), "echo", "aras/hmi/command", "--json",
-                        "--count", "1000000"])
-        running = {}
-        for name, _ in KILLS:
-            running[name] = start(name, first)
-        sim = Process([binary("ridesim", "aras-ridesim"), "--scenario",
-                       os.path.join(CONFIG, "scenarios", "demo.yaml"),
-                       "--clock", "real", "--can", CAN, "--duration", "44"], name="ridesim")
+        chain = Chain(BUILD, CONFIG, "udp-multicast://239.74.163.32:43214", first)
+        echo = chain.hmi_echo()
+        running = {name: chain.start(name) for name, _ in COMPONENTS}
+        sim = chain.simulator(44)
         report = []
         outages = {}  # name -> (killed, restarted + recovery) [Unix s, the recorder's log time]
         try:
             wait_for_json(echo, all_available, 12.0, "every function available")
-            for name, dependants in KILLS:
+            for name, dependants in COMPONENTS:
                 time.sleep(0.5)
                 killed, killed_unix = time.monotonic(), time.time()
                 running[name].signal(signal.SIGKILL)
@@ -127,7 +85,7 @@ def main():
                 time.sleep(max(0.0, killed + RESTART_DELAY - time.monotonic()))
                 restarted = time.monotonic()
                 outages[name] = (killed_unix, time.time() + RECOVERY_WITHIN)
-                running[name] = start(name, second if name == "record" else first)
+                running[name] = chain.start(name, second if name == "record" else first)
                 _, arrived = wait_for_json(echo, all_available, 5.0,
                                            "every function available after %s restarted" % name)
                 back = arrived - restarted
@@ -148,7 +106,7 @@ def main():
         print("; ".join(report))
 
         recovered = os.path.join(tmp, "first_recovered.mcap")
-        result = subprocess.run([binary("record", "aras-record"), "--recover", first, "--output",
+        result = subprocess.run([chain.binary("record"), "--recover", first, "--output",
                                  recovered], capture_output=True, text=True)
         check(result.returncode == 0, "recovering the killed recorder's file: %s" % result.stderr)
         # The simulator's clock: the one stream no kill interrupts (its truth, written on the

@@ -1,0 +1,108 @@
+"""Start order, a component that never starts, and a silent CAN bus, on the wall clock with the
+simulator riding the demo in real time (a ride of its own for each start):
+- each component of the chain started last once: for 3 s it has not started, and the HMI shows
+  the functions that depend on it UNAVAILABLE and every other function available (the chain
+  runs without it, no process fails); within 2 s of its start every function is available;
+- the CAN bus goes silent (the simulator killed): the gateway's health names the overdue
+  messages and the HMI shows every function UNAVAILABLE within 300 ms.
+
+usage: start_order_test.py BUILD_DIR CONFIG_DIR
+"""
+
+import os
+import signal
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+from aras_chain import COMPONENTS, FUNCTIONS, Chain, all_available  # noqa: E402
+from process_harness import Process, check, next_json, wait_for_json  # noqa: E402
+
+BUILD, CONFIG = sys.argv[1:3]
+MISSING_FOR = 3.0         # [s] how long the last component stays unstarted
+UP_WITHIN = 2.0           # [s] after it starts
+UNAVAILABLE_WITHIN = 0.3  # [s] after the CAN bus goes silent
+
+
+def latest_command(echo, within):
+    """The last HMI command of the next `within` seconds, None if none came."""
+    last, deadline = None, time.monotonic() + within
+    while True:
+        command, _ = next_json(echo, deadline)
+        if command is None:
+            return last
+        last = command
+
+
+def main():
+    chain = Chain(BUILD, CONFIG, "udp-multicast://239.74.163.33:43216")
+    echo = chain.hmi_echo()
+    health = Process([chain.binary("topic"), "echo", "aras/health", "--json", "--count",
+                      "1000000"], name="health echo")
+    sim = None
+    running = {}
+    report = []
+    try:
+        for last, dependants in COMPONENTS:
+            sim = chain.simulator(30)  # a ride of its own for each start: the CAN bus live
+            for name, _ in COMPONENTS:
+                if name != last:
+                    running[name] = chain.start(name)
+            shown = latest_command(echo, MISSING_FOR)
+            if last != "hmi":
+                check(shown is not None, "the HMI speaks without %s" % last)
+                missing = sorted(f for f in FUNCTIONS if f in shown["unavailable"])
+                check(missing == sorted(dependants), "without %s the HMI shows %s unavailable, "
+                      "expected %s (\"%s\")" % (last, missing, sorted(dependants), shown["reason"]))
+            for name, process in running.items():
+                check(process.proc.poll() is None, "%s runs without %s" % (name, last))
+            started = time.monotonic()
+            running[last] = chain.start(last)
+            _, arrived = wait_for_json(echo, all_available, 10.0,
+                                       "every function available once %s started" % last)
+            up = arrived - started
+            check(up <= UP_WITHIN, "%s started last: every function available after %.2f s"
+                  % (last, up))
+            report.append("%s last: %s, up %.2f s" % (
+                last, "without it " + (", ".join(d.replace("ARAS_FUNCTION_", "").lower()
+                                                  for d in dependants) or "nothing") +
+                " unavailable" if last != "hmi" else "no HMI to show it", up))
+            for process in [sim] + list(running.values())[::-1]:
+                process.stop()
+            running.clear()
+
+        sim = chain.simulator(30)
+        for name, _ in COMPONENTS:
+            running[name] = chain.start(name)
+        wait_for_json(echo, all_available, 10.0, "every function available before the silence")
+        shown = latest_command(echo, 0.5)
+        check(shown is not None and all_available(shown), "every function available just before "
+              "the silence: %r" % (shown and shown["unavailable"]))
+        silenced = time.monotonic()
+        sim.signal(signal.SIGKILL)
+        shown, arrived = wait_for_json(
+            echo, lambda c: all(f in c["unavailable"] for f in FUNCTIONS), 2.0,
+            "every function unavailable with the CAN bus silent")
+        lost = arrived - silenced
+        check(lost <= UNAVAILABLE_WITHIN,
+              "CAN silent: every function UNAVAILABLE after %.0f ms" % (lost * 1e3))
+        gateway, _ = wait_for_json(
+            health, lambda h: h.get("component_name") == "gateway"
+            and h.get("state") == "HEALTH_STATE_DEGRADED", 3.0, "the gateway's health degraded")
+        check("IMU" in gateway["reason"], "the gateway names the overdue messages: %r"
+              % gateway["reason"])
+        report.append("CAN silent: every function unavailable after %.0f ms, gateway: \"%s\""
+                      % (lost * 1e3, gateway["reason"]))
+    except AssertionError:
+        for process in [p for p in [sim] if p] + list(running.values()):
+            print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-3:])))
+        raise
+    finally:
+        for process in [p for p in [sim] if p] + list(running.values())[::-1] + [health, echo]:
+            process.stop()
+    print("; ".join(report))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
