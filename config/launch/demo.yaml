@@ -16,9 +16,11 @@ variables:
   recording: ride.mcap                          # the recorder's MCAP file
   vehicle: "sport-tourer with rider (config/cw/cw.yaml vehicle, config/ridesim/plant.yaml)"
   rider_profile: "normal (config/cw/cw.yaml rider_profile)"
+  dds_security: ""                              # DDS-Security: a directory deploy/dds-security made
 
 environment:
   ARAS_CLOCK: ${node_clock}
+  ARAS_DDS_SECURITY: ${dds_security}  # "": none
 
 processes:
   gateway:

@@ -11,11 +11,13 @@ variables:
   can: can0                                   # the vehicle's SocketCAN interface
   map: ${config}/maps/demo_curves.xodr        # the digital road's OpenDRIVE map
   recording: /var/lib/aras/recordings/ride.mcap
+  dds_security: ""                            # DDS-Security: a directory deploy/dds-security made
 
 environment:
   ARAS_CLOCK: wall
   ARAS_DDS_PROFILES: ${config}/dds/aras_profiles.xml      # the participant (one ECU: loopback)
   ARAS_DDS_TOPIC_PROFILES: ${config}/dds/aras_topics.xml  # the topics' QoS
+  ARAS_DDS_SECURITY: ${dds_security}                      # "": none
 
 stop_timeout: 5.0
 

@@ -72,6 +72,26 @@ TEST(PlanningStep, StaleOrInvalidInputsAreUnavailableNamingTheTopic) {
                      "aras/state/vehicle: fusion reports an invalid state");
 }
 
+// The node solves on its worker; an input lost meanwhile (the gateway killed during a solve)
+// must not let the finished plan speak for the moment the loss was already known.
+TEST(PlanningStep, AnInputLostDuringTheSolveMakesItsResultUnavailable) {
+  CurveWarningFunction function(step_options());
+  StepOutput out = function.step(1.0, state_at(1000 * kMs), road_at(1000 * kMs));
+  ASSERT_NE(out.warning.level, WarningLevel::kUnavailable) << out.warning.reason;
+  ASSERT_TRUE(function.prepare(state_at(1100 * kMs), road_at(1100 * kMs), out));
+  function.plan();
+  StateInput lost = state_at(1100 * kMs);
+  lost.freshness = {false, "writer lost"};
+  out = function.finish(1.1, lost, road_at(1100 * kMs));
+  ASSERT_NE(out.plan, nullptr);  // published as the preview it is
+  EXPECT_EQ(out.warning.level, WarningLevel::kUnavailable);
+  EXPECT_EQ(out.warning.reason, "aras/state/vehicle: writer lost");
+  EXPECT_EQ(out.health.state, HealthState::kDegraded);
+  // The plan itself stands: judged on when the state is back, during the next solve.
+  out = function.overrun(1.2, state_at(1200 * kMs), road_at(1100 * kMs));
+  EXPECT_NE(out.warning.level, WarningLevel::kUnavailable) << out.warning.reason;
+}
+
 TEST(PlanningStep, InvalidRoadIsOffTheMap) {
   CurveWarningFunction function(step_options());
   RoadInput road = road_at(1000 * kMs);

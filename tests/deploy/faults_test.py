@@ -1,5 +1,5 @@
-"""Every component killed in turn (SIGKILL) during the demo ride on the wall clock and restarted half a
-second later, as systemd's Restart=on-failure with RestartSec=500ms would: the functions that
+"""Every component killed in turn (SIGKILL) during the demo ride on the wall clock and restarted
+half a second later, as systemd's Restart=on-failure with RestartSec=500ms would: the functions that
 depend on the killed one are shown UNAVAILABLE by the HMI within 300 ms (the recorder and the
 HMI itself have no dependants on the bus: the HMI's commands stop and resume), and within 2 s of
 the restart every function is available again. The recorder, killed last and restarted into a
@@ -21,7 +21,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from aras_chain import COMPONENTS, Chain, all_available  # noqa: E402
-from process_harness import check, wait_for_json  # noqa: E402
+from process_harness import check, print_last_words, wait_for_json  # noqa: E402
 
 BUILD, CONFIG, CHECK, NODE_MODULES = sys.argv[1:5]
 UNAVAILABLE_WITHIN = 0.3  # [s]
@@ -72,6 +72,7 @@ def main():
             wait_for_json(echo, all_available, 12.0, "every function available")
             for name, dependants in COMPONENTS:
                 time.sleep(0.5)
+                echo.drain()  # a load blip shown before the kill is not its effect
                 killed, killed_unix = time.monotonic(), time.time()
                 running[name].signal(signal.SIGKILL)
                 running[name].wait(5)
@@ -97,8 +98,7 @@ def main():
             code = sim.proc.wait(60)
             check(code == 0, "aras-ridesim exit %d: %s" % (code, sim.stderr_lines[-3:]))
         except AssertionError:
-            for process in [sim, echo] + list(running.values()):
-                print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-3:])))
+            print_last_words([sim, echo] + list(running.values()))
             raise
         finally:
             for process in [sim] + list(running.values())[::-1] + [echo]:

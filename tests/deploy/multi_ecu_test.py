@@ -19,7 +19,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check, wait_for_json  # noqa: E402
+from process_harness import Process, check, print_last_words, wait_for_json  # noqa: E402
 
 RIDESIM, GATEWAY, FUSION, ROAD, CW, HMI, TOPIC, CONFIG = sys.argv[1:9]
 CAN = "udp-multicast://239.74.163.31:43212"  # on ECU A's loopback only
@@ -133,8 +133,7 @@ def main():
             print("link cut: curve warning UNAVAILABLE after %.0f ms (\"%s\"); restored after "
                   "1.0 s: back after %.2f s" % (lost * 1e3, shown["reason"], back))
     except AssertionError:
-        for process in processes:
-            print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-4:])))
+        print_last_words(processes, 4)
         raise
     finally:
         for process in processes[::-1]:

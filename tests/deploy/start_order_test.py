@@ -16,7 +16,8 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from aras_chain import COMPONENTS, FUNCTIONS, Chain, all_available  # noqa: E402
-from process_harness import Process, check, next_json, wait_for_json  # noqa: E402
+from process_harness import (Process, check, next_json, print_last_words,  # noqa: E402
+                             wait_for_json)
 
 BUILD, CONFIG = sys.argv[1:3]
 MISSING_FOR = 3.0         # [s] how long the last component stays unstarted
@@ -94,8 +95,7 @@ def main():
         report.append("CAN silent: every function unavailable after %.0f ms, gateway: \"%s\""
                       % (lost * 1e3, gateway["reason"]))
     except AssertionError:
-        for process in [p for p in [sim] if p] + list(running.values()):
-            print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-3:])))
+        print_last_words([p for p in [sim] if p] + list(running.values()))
         raise
     finally:
         for process in [p for p in [sim] if p] + list(running.values())[::-1] + [health, echo]:

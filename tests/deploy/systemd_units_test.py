@@ -50,8 +50,9 @@ def main():
                        env=dict(os.environ, DESTDIR=stage))
         units = []
         for root, _, files in os.walk(stage):
-            units += [os.path.join(root, f) for f in files
-                      if root.endswith("lib/systemd/system") and re.match(r"aras.*\.(service|target)$", f)]
+            if root.endswith("lib/systemd/system"):
+                units += [os.path.join(root, f) for f in files
+                          if re.match(r"aras.*\.(service|target)$", f)]
         services = [u for u in units if u.endswith(".service")]
         if len(services) != len([n for n in names if n.endswith(".service")]):
             fail("installed %d services, generated %d" % (len(services), len(names) - 2))

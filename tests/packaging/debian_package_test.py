@@ -49,8 +49,9 @@ mount --bind $WORK/share $root/run/aras-test
 chroot $root dpkg -i /run/aras-test/package.deb
 chroot $root getent passwd aras
 chroot $root sh -c 'ls -l /usr/bin/aras-road-node /etc/aras/road/road.yaml'
-chroot $root setpriv --reuid=aras --regid=aras --clear-groups env NOTIFY_SOCKET=/run/aras-test/notify \
-  ARAS_LOG_LEVEL=info /usr/bin/aras-road-node > $WORK/share/node.out 2>&1 &
+chroot $root setpriv --reuid=aras --regid=aras --clear-groups \
+  env NOTIFY_SOCKET=/run/aras-test/notify ARAS_LOG_LEVEL=info /usr/bin/aras-road-node \
+  > $WORK/share/node.out 2>&1 &
 node=$!
 echo "node $node"
 for i in $(seq 1 200); do
@@ -61,7 +62,8 @@ kill -TERM $node
 status=0; wait $node || status=$?
 echo "node exit $status"
 chroot $root dpkg --remove aras
-echo "after remove: $(chroot $root sh -c 'ls /usr/bin/aras-road-node 2>&1; ls /etc/aras/dds/aras_profiles.xml')"
+left=$(chroot $root sh -c 'ls /usr/bin/aras-road-node 2>&1; ls /etc/aras/dds/aras_profiles.xml')
+echo "after remove: $left"
 """
 
 
@@ -101,7 +103,8 @@ def main():
         for service in services:
             text = open(extracted + service).read()
             for command in re.findall(r"^Exec\w*=(\S+)", text, re.M):
-                check(command in files, "%s starts %s, which the package holds" % (service, command))
+                check(command in files,
+                      "%s starts %s, which the package holds" % (service, command))
         conffiles = open(os.path.join(extracted, "DEBIAN", "conffiles")).read().split()
         in_etc = [f for f in files if f.startswith("/etc/")]
         check(sorted(conffiles) == in_etc,
@@ -135,13 +138,15 @@ def main():
             os.path.join(share, "node.out")) else ""
         check(installer.returncode == 0, "install and run, exit %d:\n%s\nnode:\n%s" %
               (installer.returncode, output, node))
-        check(re.search(r"^aras:x:\d+:\d+:", output, re.M), "postinst made the user aras:\n" + output)
+        check(re.search(r"^aras:x:\d+:\d+:", output, re.M),
+              "postinst made the user aras:\n" + output)
         check("READY=1" in messages, "the installed node sent READY=1: %r\n%s\nnode:\n%s" %
               (messages, output, node))
         check("node exit 0" in output, "the node stopped on SIGTERM with exit 0:\n%s\n%s" %
               (output, node))
         check(re.search(r"after remove: .*No such file.*\n/etc/aras/dds/aras_profiles.xml$", output,
-                        re.M), "dpkg --remove took the binaries, kept the configuration:\n" + output)
+                        re.M),
+              "dpkg --remove took the binaries, kept the configuration:\n" + output)
         print("installed in a fresh root, user aras made, aras-road-node READY=1 as aras, "
               "stopped with exit 0, removed")
     print("PASS")

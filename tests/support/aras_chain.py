@@ -32,7 +32,10 @@ class Chain:
         directory, tool = TOOLS[name]
         return os.path.join(self.build, directory, tool)
 
-    def start(self, name, recording=None):
+    def start(self, name, recording=None, env=None):
+        return Process(self.args(name, recording), env=env, name=name)
+
+    def args(self, name, recording=None):
         args = [self.binary(name)]
         if name == "gateway":
             args += ["--config", os.path.join(self.config, "can", "gateway.yaml"), "--can",
@@ -41,7 +44,7 @@ class Chain:
             args += ["--output", recording or self.recording]
         elif name in ("fusion", "road"):
             args += ["--set", "map=" + os.path.join(self.config, "maps", "demo_curves.xodr")]
-        return Process(args, name=name)
+        return args
 
     def simulator(self, duration):
         return Process([self.binary("ridesim"), "--scenario",

@@ -59,6 +59,15 @@ class Process:
         except queue.Empty:
             return None
 
+    def drain(self):
+        """Drops the lines read so far: what comes next was printed after this moment (give or
+        take the pipe's few milliseconds)."""
+        while True:
+            try:
+                self.lines.get_nowait()
+            except queue.Empty:
+                return
+
     def wait_json(self, predicate, timeout, what):
         """Returns the first JSON line satisfying predicate, or fails naming `what`."""
         deadline = time.monotonic() + timeout
@@ -106,6 +115,12 @@ def check(condition, message):
         raise AssertionError(message)
 
 
+def print_last_words(processes, lines=3):
+    """Each process's last stderr lines: what a failing multi-process test shows of them."""
+    for process in processes:
+        print("%s: %s" % (process.name, " | ".join(process.stderr_lines[-lines:])))
+
+
 def next_json(process, deadline):
     """The next JSON line of `process`'s stdout and when it arrived [monotonic s], or (None,
     None) at `deadline` [monotonic s]."""
@@ -122,7 +137,8 @@ def wait_for_json(process, predicate, timeout, what):
     deadline = time.monotonic() + timeout
     while True:
         value, arrived = next_json(process, deadline)
-        check(value is not None, "%s: no line with %s within %.1f s" % (process.name, what, timeout))
+        check(value is not None,
+              "%s: no line with %s within %.1f s" % (process.name, what, timeout))
         if predicate(value):
             return value, arrived
 

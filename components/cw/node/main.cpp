@@ -149,13 +149,17 @@ int run(const ConfigNode& config) {
   const bool off_the_loop = node_options.clock != aras::runtime::ClockMode::kSim;
   aras::cw::StateInput state_now;  // this period's inputs, swapped in: their buffers are reused
   aras::cw::RoadInput road_now;
+  // The inputs as they are now, into the buffers no solve is using.
+  auto take_latest = [&] {
+    state_now.freshness = freshness(have_state, state_input);
+    road_now.freshness = freshness(have_road, road_input);
+    to_core(state, road, state_now);
+    to_core(road, road_now);
+  };
   node.every(
       period,
       [&] {
-        state_now.freshness = freshness(have_state, state_input);
-        road_now.freshness = freshness(have_road, road_input);
-        to_core(state, road, state_now);
-        to_core(road, road_now);
+        take_latest();
         if (node.job_running()) {
           publish(function.overrun(node.now(), state_now, road_now));
           return;
@@ -171,7 +175,11 @@ int run(const ConfigNode& config) {
           publish(out);
           return;
         }
-        node.start_job([&] { function.plan(); }, [&] { publish(function.finish(node.now())); });
+        node.start_job([&] { function.plan(); },
+                       [&] {
+                         take_latest();
+                         publish(function.finish(node.now(), state_now, road_now));
+                       });
       },
       aras::runtime::Node::Tick::kAlsoWhenAnInputIsLost);
   return node.spin();

@@ -68,7 +68,7 @@ StepOutput CurveWarningFunction::step(double now, const StateInput& state, const
   StepOutput out;
   if (!prepare(state, road, out)) return out;
   plan();
-  return finish(now);
+  return finish(now, state, road);
 }
 
 double CurveWarningFunction::ride_to(const StateInput& state) {
@@ -119,12 +119,20 @@ bool CurveWarningFunction::prepare(const StateInput& state, const RoadInput& roa
 
 void CurveWarningFunction::plan() { plan_ = &planner_.plan(state_, road_); }
 
-StepOutput CurveWarningFunction::finish(double now) {
+StepOutput CurveWarningFunction::finish(double now, const StateInput& state,
+                                        const RoadInput& road) {
   StepOutput out;
   const PreviewManoeuvre& plan = *plan_;
   out.plan = &plan;
-  out.warning = warning_.update(now, plan, state_.speed, road_);
   if (plan.status != PlanStatus::kFailed) last_plan_ = plan;  // same size: no allocation
+  // An input lost while the solve ran: the plan judges the moment it started from, not now.
+  bool dropped = false;  // counted when the next step prepares on it
+  if (const std::string why = unusable(state, road, dropped); !why.empty()) {
+    out.warning = warning_.unavailable(why);
+    out.health = {HealthState::kDegraded, why};
+    return out;
+  }
+  out.warning = warning_.update(now, plan, state_.speed, road_);
   switch (plan.status) {
     case PlanStatus::kOk:
       out.health = {HealthState::kOk, ""};

@@ -148,19 +148,29 @@ dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataT
   return created;
 }
 
+// Why Fast DDS refused an endpoint its profile describes: under DDS-Security, most likely the
+// identity's grant; else the profile's QoS.
+std::string Node::refused(const std::string& kind, const std::string& topic) const {
+  if (!options_.dds_security.empty()) {
+    return "cannot create a " + kind + " of " + topic + ": DDS-Security (" + options_.dds_security +
+           ") does not grant it to '" +
+           (options_.dds_identity.empty() ? options_.component : options_.dds_identity) +
+           "', or its profile in " + options_.dds_topic_profiles_file + " is unusable";
+  }
+  return options_.dds_topic_profiles_file + ": no usable data_" + kind + " profile '" + topic + "'";
+}
+
 dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataType* type,
                                      dds::DataWriterListener* listener) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataWriterQos qos;
   dds::DataWriter* writer = nullptr;
-  if (publisher_->get_datawriter_qos_from_profile(topic, qos) == ReturnCode_t::RETCODE_OK) {
-    adapt_to_clock(qos, clock_.simulated(), lockstep());
-    writer = publisher_->create_datawriter(dds_topic, qos, listener);
+  if (publisher_->get_datawriter_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
+    throw NodeError(options_.dds_topic_profiles_file + ": no data_writer profile '" + topic + "'");
   }
-  if (writer == nullptr) {
-    throw NodeError(options_.dds_topic_profiles_file + ": no usable data_writer profile '" + topic +
-                    "'");
-  }
+  adapt_to_clock(qos, clock_.simulated(), lockstep());
+  writer = publisher_->create_datawriter(dds_topic, qos, listener);
+  if (writer == nullptr) throw NodeError(refused("writer", topic));
   return writer;
 }
 
@@ -169,14 +179,12 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataReaderQos qos;
   dds::DataReader* reader = nullptr;
-  if (subscriber_->get_datareader_qos_from_profile(topic, qos) == ReturnCode_t::RETCODE_OK) {
-    adapt_to_clock(qos, clock_.simulated(), lockstep());
-    reader = subscriber_->create_datareader(dds_topic, qos, subscription);
+  if (subscriber_->get_datareader_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
+    throw NodeError(options_.dds_topic_profiles_file + ": no data_reader profile '" + topic + "'");
   }
-  if (reader == nullptr) {
-    throw NodeError(options_.dds_topic_profiles_file + ": no usable data_reader profile '" + topic +
-                    "'");
-  }
+  adapt_to_clock(qos, clock_.simulated(), lockstep());
+  reader = subscriber_->create_datareader(dds_topic, qos, subscription);
+  if (reader == nullptr) throw NodeError(refused("reader", topic));
   subscription->attach(reader);
 }
 

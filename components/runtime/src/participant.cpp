@@ -15,6 +15,7 @@
 #include "aras/runtime/log.hpp"
 #include "aras/runtime/numbers.hpp"
 #include "aras/runtime/paths.hpp"
+#include "aras/runtime/security.hpp"
 #include "aras/runtime/shared_memory.hpp"
 
 namespace aras::runtime {
@@ -117,6 +118,10 @@ NodeOptions load_node_options(const ConfigNode& config, const std::string& compo
   if (const char* name = std::getenv("ARAS_DDS_PARTICIPANT_PROFILE"); name && *name) {
     options.participant_profile = name;
   }
+  if (const char* dir = std::getenv("ARAS_DDS_SECURITY"); dir && *dir) options.dds_security = dir;
+  if (const char* identity = std::getenv("ARAS_DDS_IDENTITY"); identity && *identity) {
+    options.dds_identity = identity;
+  }
   if (const char* domain = std::getenv("ARAS_DOMAIN_ID"); domain && *domain) {
     const std::optional<std::int64_t> value = parse_decimal_integer(domain);
     if (!value || *value < 0 || *value > 232) {
@@ -175,6 +180,14 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
                       options.participant_profile + "'");
   }
   qos.name("aras/" + options.component);
+  if (!options.dds_security.empty()) {
+    const std::string identity =
+        options.dds_identity.empty() ? options.component : options.dds_identity;
+    for (auto& [name, value] :
+         security_properties(security_files(options.dds_security, identity, "ARAS_DDS_SECURITY"))) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
   auto* participant = factory->create_participant(options.domain_id, qos, listener);
   if (participant == nullptr) {
     throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +

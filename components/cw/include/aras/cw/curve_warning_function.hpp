@@ -72,7 +72,9 @@ class CurveWarningFunction {
   // The solve on what prepare() took: touches nothing but the planner and the prepared inputs.
   void plan();
   // The step's last part at `now` [s]: the warning and the health verdict of the plan.
-  StepOutput finish(double now);
+  // `state` and `road` are the inputs as they are now: one that went stale or invalid while the
+  // solve ran makes the step UNAVAILABLE (the plan is kept for overrun()), as prepare() would.
+  StepOutput finish(double now, const StateInput& state, const RoadInput& road);
 
   // A planning period came while plan() still runs: the rider is judged on the last plan
   // finish() saw, moved to where the vehicle is now (a degraded plan), so that a too-fast rider is

@@ -204,6 +204,7 @@ class Node {
   eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& topic,
                                                       eprosima::fastdds::dds::TopicDataType* type);
   void wake();
+  std::string refused(const std::string& kind, const std::string& topic) const;
   // Waits on the wall clock until woken, `until_ns` (monotonic) or stop.
   void wait_until(std::uint64_t until_ns);
   void take_inputs();

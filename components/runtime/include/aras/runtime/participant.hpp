@@ -29,7 +29,11 @@ struct NodeOptions {
   // ECU network (config/dds/vehicle_participant.xml); empty = none [path].
   std::string participant_profiles_file;
   std::string participant_profile = "aras_participant";  // participant profile to use [-]
-  std::uint32_t domain_id = 0;                           // DDS domain [-], 0..232
+  // DDS-Security (security.hpp): the directory deploy/dds-security made, "" = none [path], and
+  // the identity in it this participant uses, "" = the component's name [-].
+  std::string dds_security;
+  std::string dds_identity;
+  std::uint32_t domain_id = 0;   // DDS domain [-], 0..232
   double health_period = 1.0;    // aras/health publication period when nothing changes [s]
   double startup_timeout = 2.0;  // an input with no sample this long after start is stale [s]
   // Where time comes from: wall, or aras/clock (sim), or aras/clock in lockstep [-].
@@ -44,7 +48,7 @@ struct NodeOptions {
 // health_period, startup_timeout, clock, lockstep_timeout). The environment overrides the DDS
 // choices (ARAS_DDS_PROFILES, ARAS_DDS_TOPIC_PROFILES, ARAS_DDS_PARTICIPANT_PROFILES,
 // ARAS_DDS_PARTICIPANT_PROFILE, ARAS_DOMAIN_ID, ARAS_CLOCK) so that tests and each ECU's systemd
-// units can pick them per process.
+// units can pick them per process; ARAS_DDS_SECURITY and ARAS_DDS_IDENTITY turn DDS-Security on.
 NodeOptions load_node_options(const ConfigNode& config, const std::string& component);
 
 // The profile files used when neither config nor environment names them: config/dds/ of the

@@ -1,0 +1,138 @@
+"""DDS-Security on the bus (deploy/dds-security, ARAS_DDS_SECURITY): the chain simulator -> CAN
+-> gateway -> fusion -> road -> cw -> hmi with each node on its own identity works end to end;
+- a participant without an identity of the project's CA (no security at all, or another CA's
+  certificate and its own permissive permissions) reads nothing of the chain's topics, and a
+  gateway of that kind publishes sensors nobody takes: the curve warning goes UNAVAILABLE;
+- a participant with another component's identity (the curve warning's) may neither publish
+  aras/sensor/imu nor read aras/hmi/command: its endpoints are refused, the node says so and
+  exits non-zero;
+- the chain's own gateway back, the curve warning is available again (within 30 s: a restarted
+  participant's authentication handshake is retried with backoff; usually under 2 s, up to
+  20 s seen here with a CPU hog beside the chain).
+
+usage: dds_security_test.py DDS_SECURITY_SCRIPT BUILD_DIR CONFIG_DIR
+"""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+from aras_chain import CW, Chain  # noqa: E402
+from process_harness import Process, check, print_last_words, wait_for_json  # noqa: E402
+
+SCRIPT, BUILD, CONFIG = sys.argv[1:4]
+CAN = "udp-multicast://239.74.163.34:43218"
+SILENT_FOR = 3.0  # [s] an unauthorised reader listens this long
+
+
+def secured(process_args, security, identity=None, name=None):
+    env = {"ARAS_DDS_SECURITY": security}
+    if identity:
+        env["ARAS_DDS_IDENTITY"] = identity
+    return Process(process_args, env=env, name=name)
+
+
+def heard(chain, topic, env, within):
+    """How many samples of `topic` an aras-topic echo with `env` receives in `within` s."""
+    echo = Process([chain.binary("topic"), "echo", topic, "--json", "--timeout", str(within)],
+                   env=env, name="echo " + topic)
+    code = echo.wait(within + 20)
+    samples = 0
+    while True:
+        line = echo.next_line(0.2)
+        if line is None:
+            break
+        samples += line.startswith("{")
+    return samples, code
+
+
+def cw_available(c):
+    return CW not in c["unavailable"]
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        security, rogue = os.path.join(tmp, "vehicle"), os.path.join(tmp, "rogue")
+        for directory in (security, rogue):
+            subprocess.run([SCRIPT, directory], check=True, stderr=subprocess.DEVNULL)
+        chain = Chain(BUILD, CONFIG, CAN)
+        echo = secured([chain.binary("topic"), "echo", "aras/hmi/command", "--json", "--count",
+                        "1000000"], security, "topic-tool", "hmi echo")
+        nodes = {name: chain.start(name, env={"ARAS_DDS_SECURITY": security})
+                 for name in ("gateway", "fusion", "road", "cw", "hmi")}
+        sim = secured([chain.binary("ridesim"), "--scenario",
+                       os.path.join(CONFIG, "scenarios", "demo.yaml"), "--clock", "real",
+                       "--can", CAN, "--duration", "40"], security, "ridesim", "ridesim")
+        report = []
+        try:
+            wait_for_json(echo, lambda c: cw_available(c), 15.0,
+                          "the curve warning, end to end under DDS-Security")
+            report.append("secured chain: curve warning available")
+            plain, _ = heard(chain, "aras/state/vehicle", {}, SILENT_FOR)
+            check(plain == 0, "an unauthenticated reader got %d vehicle states" % plain)
+            other_ca, _ = heard(chain, "aras/state/vehicle",
+                                {"ARAS_DDS_SECURITY": rogue, "ARAS_DDS_IDENTITY": "topic-tool"},
+                                SILENT_FOR)
+            check(other_ca == 0, "a reader of another CA got %d vehicle states" % other_ca)
+            own, _ = heard(chain, "aras/state/vehicle",
+                           {"ARAS_DDS_SECURITY": security, "ARAS_DDS_IDENTITY": "topic-tool"},
+                           1.0)
+            check(own > 0, "the project's own diagnostics identity reads the vehicle state")
+            report.append("vehicle state read: unauthenticated %d, other CA %d, granted %d"
+                          % (plain, other_ca, own))
+
+            gateway_args = chain.args("gateway")
+            echo.drain()  # judged from here on: what the HMI said before has no say
+            nodes["gateway"].stop()
+            for label, env in [("unauthenticated", {}),
+                               ("other CA", {"ARAS_DDS_SECURITY": rogue,
+                                             "ARAS_DDS_IDENTITY": "gateway"})]:
+                impostor = Process(gateway_args, env=env, name="gateway, " + label)
+                try:
+                    wait_for_json(echo, lambda c: not cw_available(c), 3.0,
+                                  "the curve warning unavailable with an %s gateway" % label)
+                    deadline = time.monotonic() + SILENT_FOR
+                    while time.monotonic() < deadline:
+                        shown, _ = wait_for_json(echo, lambda c: True, 2.0, "an HMI command")
+                        check(not cw_available(shown), "an %s gateway fed the curve warning: %r"
+                              % (label, shown))
+                    check(impostor.proc.poll() is None, "the %s gateway runs (its samples go "
+                          "nowhere)" % label)
+                finally:
+                    impostor.stop()
+                report.append("%s gateway: curve warning unavailable for %.0f s" %
+                              (label, SILENT_FOR))
+
+            # Each names the first of its endpoints the grant lacks.
+            for name, refused in [("gateway", ("aras/sensor/", "aras/hmi/command", "aras/can/")),
+                                  ("hmi", ("aras/hmi/command",))]:
+                borrowed = secured(chain.args(name), security, "cw", name + " as cw")
+                code = borrowed.wait(20)
+                reason = " | ".join(borrowed.stderr_lines[-2:])
+                topic = re.search(r"cannot create a (?:reader|writer) of (\S+):", reason)
+                check(code != 0 and "does not grant it to 'cw'" in reason and topic and
+                      topic.group(1).startswith(refused),
+                      "%s with the cw identity: exit %s, %r" % (name, code, reason))
+                report.append("%s as cw: exit %d, %s refused" % (name, code, topic.group(1)))
+
+            nodes["gateway"] = secured(gateway_args, security, name="gateway")
+            back = time.monotonic()
+            wait_for_json(echo, cw_available, 30.0, "the curve warning with the gateway back")
+            report.append("own gateway back: curve warning available after %.2f s"
+                          % (time.monotonic() - back))
+        except AssertionError:
+            print_last_words([sim] + list(nodes.values()))
+            raise
+        finally:
+            for process in [sim] + list(nodes.values())[::-1] + [echo]:
+                process.stop()
+        print("; ".join(report))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
