@@ -20,11 +20,9 @@ add_test(NAME deploy.systemd_units_verify_and_are_confined
 set_tests_properties(deploy.systemd_units_verify_and_are_confined PROPERTIES TIMEOUT 300)
 
 # The chain split across two ECUs (network namespaces, a veth pair, UDPv4 only): a cut link shows
-# the curve warning UNAVAILABLE within 300 ms, a restored one brings it back within 2 s. Its own
-# mount namespace keeps the namespaces' /run/netns mounts to itself.
+# the curve warning UNAVAILABLE within 300 ms, a restored one brings it back within 2 s.
 add_test(NAME deploy.two_ecus_survive_a_cut_link
-         COMMAND unshare --mount --propagation private ${SYSTEM_PYTHON}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/multi_ecu_test.py
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/multi_ecu_test.py
                  $<TARGET_FILE:aras-ridesim> $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-fusion>
                  $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-hmi>
                  $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR})

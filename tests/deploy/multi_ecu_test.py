@@ -6,7 +6,7 @@ and fusion; ECU B the digital road, the curve warning and the HMI. Cutting the l
 down) makes the HMI show the curve warning UNAVAILABLE within 300 ms; restoring it brings the
 curve warning back within 2 s, after the participants had lost each other.
 
-Run in a mount namespace of its own (the namespaces' /run/netns mounts stay the test's).
+Each ECU's network namespace is held by a process of the test's, and goes with it.
 usage: multi_ecu_test.py ARAS_RIDESIM ARAS_GATEWAY ARAS_FUSION ARAS_ROAD_NODE ARAS_CW ARAS_HMI
                          ARAS_TOPIC CONFIG_DIR
 """
@@ -19,33 +19,45 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
-from process_harness import Process, check, print_last_words, wait_for_json  # noqa: E402
+from process_harness import (Process, check, die_with_parent, print_last_words,  # noqa: E402
+                             wait_for_json)
 
 RIDESIM, GATEWAY, FUSION, ROAD, CW, HMI, TOPIC, CONFIG = sys.argv[1:9]
 CAN = "udp-multicast://239.74.163.31:43212"  # on ECU A's loopback only
 ADDRESS = {"a": "192.0.2.10", "b": "192.0.2.11"}  # the template's, inside these namespaces
-SUFFIX = str(os.getpid())
-NAMESPACE = {host: "aras-ecu-%s-%s" % (host, SUFFIX) for host in ADDRESS}
-VETH = {host: "veth-%s-%s" % (host, SUFFIX[-6:]) for host in ADDRESS}
+VETH = {host: "veth-%s-%s" % (host, str(os.getpid())[-6:]) for host in ADDRESS}
+HOLDERS = {}  # host -> the process holding its network namespace
 
 
-def ip(*args):
-    subprocess.run(["ip"] + list(args), check=True)
+def inside(host):
+    """The command prefix that runs in ECU `host`'s network namespace (nsenter: nothing but the
+    network namespace changes, so it works in a chroot too, where `ip netns` cannot remount)."""
+    return ["nsenter", "--net=/proc/%d/ns/net" % HOLDERS[host].pid]
+
+
+def ip(host, *args):
+    subprocess.run((inside(host) if host else []) + ["ip"] + list(args), check=True)
 
 
 def make_hosts():
-    for host, ns in NAMESPACE.items():
-        ip("netns", "add", ns)
-        ip("-n", ns, "link", "set", "lo", "up")
-    ip("link", "add", VETH["a"], "netns", NAMESPACE["a"], "type", "veth", "peer", "name",
-       VETH["b"], "netns", NAMESPACE["b"])
-    for host, ns in NAMESPACE.items():
-        ip("-n", ns, "addr", "add", ADDRESS[host] + "/24", "dev", VETH[host])
-        ip("-n", ns, "link", "set", VETH[host], "up")
+    own = os.readlink("/proc/self/ns/net")
+    for host in ADDRESS:
+        HOLDERS[host] = subprocess.Popen(["unshare", "--net", "sleep", "infinity"],
+                                         preexec_fn=die_with_parent)
+    deadline = time.monotonic() + 5.0
+    while any(os.readlink("/proc/%d/ns/net" % h.pid) == own for h in HOLDERS.values()):
+        check(time.monotonic() < deadline, "the ECUs' network namespaces within 5 s")
+        time.sleep(0.01)
+    ip(None, "link", "add", VETH["a"], "type", "veth", "peer", "name", VETH["b"])
+    for host in ADDRESS:
+        ip(None, "link", "set", VETH[host], "netns", str(HOLDERS[host].pid))
+        ip(host, "link", "set", "lo", "up")
+        ip(host, "addr", "add", ADDRESS[host] + "/24", "dev", VETH[host])
+        ip(host, "link", "set", VETH[host], "up")
     wait_carrier()
     # The simulated CAN bus between simulator and gateway: multicast on A's loopback.
-    ip("-n", NAMESPACE["a"], "link", "set", "lo", "multicast", "on")
-    ip("-n", NAMESPACE["a"], "route", "add", "224.0.0.0/4", "dev", "lo")
+    ip("a", "link", "set", "lo", "multicast", "on")
+    ip("a", "route", "add", "224.0.0.0/4", "dev", "lo")
 
 
 def wait_carrier():
@@ -53,7 +65,7 @@ def wait_carrier():
     yet has no transport at all."""
     deadline = time.monotonic() + 5.0
     while time.monotonic() < deadline:
-        states = [subprocess.run(["ip", "-n", NAMESPACE[h], "-o", "link", "show", VETH[h]],
+        states = [subprocess.run(inside(h) + ["ip", "-o", "link", "show", VETH[h]],
                                  capture_output=True, text=True).stdout for h in ADDRESS]
         if all("state UP" in state for state in states):
             return
@@ -62,8 +74,10 @@ def wait_carrier():
 
 
 def remove_hosts():
-    for ns in NAMESPACE.values():
-        subprocess.run(["ip", "netns", "delete", ns], stderr=subprocess.DEVNULL)
+    """The namespaces go with their last process (the veth pair with them)."""
+    for holder in HOLDERS.values():
+        holder.kill()
+        holder.wait()
 
 
 def host_profile(host, directory):
@@ -85,7 +99,7 @@ def host_profile(host, directory):
 
 
 def on(host, args, profile):
-    return Process(["ip", "netns", "exec", NAMESPACE[host]] + args,
+    return Process(inside(host) + args,
                    env={"ARAS_DDS_PARTICIPANT_PROFILES": profile,
                         "ARAS_DDS_PARTICIPANT_PROFILE": "aras_vehicle_participant"},
                    name=os.path.basename(args[0]) + "@" + host)
@@ -96,10 +110,9 @@ def cw_unavailable(c):
 
 
 def main():
-    remove_hosts()
-    make_hosts()
     processes = []
     try:
+        make_hosts()
         with tempfile.TemporaryDirectory() as tmp:
             profile = {host: host_profile(host, tmp) for host in ADDRESS}
             echo = on("b", [TOPIC, "echo", "aras/hmi/command", "--json", "--count", "100000"],
@@ -117,13 +130,13 @@ def main():
                           12.0, "the curve warning on B fed from A, nothing shown on the straight")
             time.sleep(0.5)
             cut = time.monotonic()
-            ip("-n", NAMESPACE["a"], "link", "set", VETH["a"], "down")
+            ip("a", "link", "set", VETH["a"], "down")
             shown, arrived = wait_for_json(echo, cw_unavailable, 2.0, "curve_warning unavailable")
             lost = arrived - cut
             check(lost <= 0.3, "UNAVAILABLE shown %.0f ms after the cut" % (lost * 1e3))
             time.sleep(1.0)  # past the participants' 0.5 s lease: they lose each other
             restored = time.monotonic()
-            ip("-n", NAMESPACE["a"], "link", "set", VETH["a"], "up")
+            ip("a", "link", "set", VETH["a"], "up")
             _, arrived = wait_for_json(echo, lambda c: not cw_unavailable(c), 5.0,
                                        "the curve warning back")
             back = arrived - restored

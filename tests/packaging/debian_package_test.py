@@ -38,6 +38,13 @@ EXPECTED_FILES = ["/usr/lib/systemd/system/aras.target",
 # directory inside, then dpkg and the node chrooted there.
 INSTALL_AND_RUN = r"""
 set -eu
+if ! mount --make-rprivate / 2>/dev/null; then
+  # In a chroot / is no mount point: the work directory is made one, private, everything is
+  # mounted below it, and it is detached at the end whatever the propagation above it.
+  mount --bind $WORK $WORK
+  mount --make-private $WORK
+  trap 'umount -l $WORK' EXIT
+fi
 root=$WORK/root
 mount -t tmpfs tmpfs $WORK/layers
 mkdir -p $WORK/layers/upper $WORK/layers/work $root
@@ -122,8 +129,8 @@ def main():
         notify.bind(os.path.join(share, "notify"))
         os.chmod(os.path.join(share, "notify"), 0o777)
         os.chmod(share, 0o777)
-        installer = subprocess.Popen(["unshare", "--mount", "--propagation", "private", "sh", "-c",
-                                      INSTALL_AND_RUN], env=dict(os.environ, WORK=work),
+        installer = subprocess.Popen(["unshare", "--mount", "--propagation", "unchanged", "sh",
+                                      "-c", INSTALL_AND_RUN], env=dict(os.environ, WORK=work),
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         notify.settimeout(60.0)
         messages = ""

@@ -164,12 +164,11 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
                                      dds::DataWriterListener* listener) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataWriterQos qos;
-  dds::DataWriter* writer = nullptr;
   if (publisher_->get_datawriter_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
     throw NodeError(options_.dds_topic_profiles_file + ": no data_writer profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
-  writer = publisher_->create_datawriter(dds_topic, qos, listener);
+  dds::DataWriter* writer = publisher_->create_datawriter(dds_topic, qos, listener);
   if (writer == nullptr) throw NodeError(refused("writer", topic));
   return writer;
 }
@@ -178,12 +177,11 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
                          SubscriptionBase* subscription) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataReaderQos qos;
-  dds::DataReader* reader = nullptr;
   if (subscriber_->get_datareader_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
     throw NodeError(options_.dds_topic_profiles_file + ": no data_reader profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
-  reader = subscriber_->create_datareader(dds_topic, qos, subscription);
+  dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));
   subscription->attach(reader);
 }

@@ -1,17 +1,11 @@
 #include "aras/runtime/paths.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <system_error>
 
+#include "aras/runtime/files.hpp"
+
 namespace aras::runtime {
-
-namespace {
-
-bool readable(const std::string& file) { return access(file.c_str(), R_OK) == 0; }
-
-}  // namespace
 
 std::string install_prefix(const std::string& executable) {
   const std::filesystem::path bin = std::filesystem::path(executable).parent_path();
@@ -33,13 +27,15 @@ std::string this_executable() {
 
 std::string config_dir() {
   static const std::string installed = installed_config_dir(this_executable());
-  if (!installed.empty() && readable(installed + "/dds/aras_profiles.xml")) return installed;
+  if (!installed.empty() && why_unreadable(installed + "/dds/aras_profiles.xml").empty())
+    return installed;
   return ARAS_SOURCE_CONFIG_DIR;
 }
 
 std::string generated_config_dir() {
   static const std::string installed = installed_config_dir(this_executable());
-  if (!installed.empty() && readable(installed + "/dds/aras_topics.xml")) return installed;
+  if (!installed.empty() && why_unreadable(installed + "/dds/aras_topics.xml").empty())
+    return installed;
   return ARAS_GENERATED_CONFIG_DIR;
 }
 
