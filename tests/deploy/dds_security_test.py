@@ -6,7 +6,7 @@
 - a participant with another component's identity (the curve warning's) may neither publish
   aras/sensor/imu nor read aras/hmi/command: its endpoints are refused, the node says so and
   exits non-zero;
-- the chain's own gateway back, the curve warning is available again (within 30 s: a restarted
+- the chain's own gateway back, the curve warning is available again (within 60 s: a restarted
   participant's authentication handshake is retried with backoff; usually under 2 s, up to
   20 s seen here with a CPU hog beside the chain).
 
@@ -121,7 +121,7 @@ def main():
 
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()
-            wait_for_json(echo, cw_available, 30.0, "the curve warning with the gateway back")
+            wait_for_json(echo, cw_available, 60.0, "the curve warning with the gateway back")
             report.append("own gateway back: curve warning available after %.2f s"
                           % (time.monotonic() - back))
         except AssertionError:

@@ -2,7 +2,7 @@
 simulator riding the demo in real time (a ride of its own for each start):
 - each component of the chain started last once: for 3 s it has not started, and the HMI shows
   the functions that depend on it UNAVAILABLE and every other function available (the chain
-  runs without it, no process fails); within 2 s of its start every function is available;
+  runs without it, no process fails); within 5 s of its start every function is available;
 - the CAN bus goes silent (the simulator killed): the gateway's health names the overdue
   messages and the HMI shows every function UNAVAILABLE within 300 ms.
 
@@ -21,7 +21,7 @@ from process_harness import (Process, check, next_json, print_last_words,  # noq
 
 BUILD, CONFIG = sys.argv[1:3]
 MISSING_FOR = 3.0         # [s] how long the last component stays unstarted
-UP_WITHIN = 2.0           # [s] after it starts
+UP_WITHIN = 5.0           # [s] after it starts (no bound asked; 0.1-1 s idle, 2 s seen under load)
 UNAVAILABLE_WITHIN = 0.3  # [s] after the CAN bus goes silent
 
 
