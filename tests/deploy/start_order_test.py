@@ -1,8 +1,9 @@
 """Start order, a component that never starts, and a silent CAN bus, on the wall clock with the
 simulator riding the demo in real time (a ride of its own for each start):
-- each component of the chain started last once: for 3 s it has not started, and the HMI shows
-  the functions that depend on it UNAVAILABLE and every other function available (the chain
-  runs without it, no process fails); within 5 s of its start every function is available;
+- each component of the chain started last once: without it, the HMI shows exactly the
+  functions that depend on it UNAVAILABLE once the others are up, and those all along for 3 s
+  more (the chain runs without it, no process fails); within 5 s of its start every function
+  is available;
 - the CAN bus goes silent (the simulator killed): the gateway's health names the overdue
   messages and the HMI shows every function UNAVAILABLE within 1 s (about 30 ms).
 
@@ -37,6 +38,10 @@ def commands_for(echo, within):
         out.append(command)
 
 
+def missing(command):
+    return sorted(f for f in FUNCTIONS if f in command["unavailable"])
+
+
 def main():
     chain = Chain(BUILD, CONFIG, "udp-multicast://239.74.163.33:43216")
     echo = chain.hmi_echo()
@@ -51,16 +56,17 @@ def main():
             for name, _ in COMPONENTS:
                 if name != last:
                     running[name] = chain.start(name)
-            commands_for(echo, 1.0)  # the others' start-up
-            shown = commands_for(echo, MISSING_FOR - 1.0)
             if last != "hmi":
-                check(shown, "the HMI speaks without %s" % last)
-                # Its dependants all along; the others available at least once (a load blip
-                # may make a function unavailable for a moment).
-                missing = [sorted(f for f in FUNCTIONS if f in c["unavailable"]) for c in shown]
-                check(all(set(dependants) <= set(m) for m in missing) and
-                      sorted(dependants) in missing, "without %s the HMI shows %s unavailable, "
-                      "expected %s" % (last, missing[-1], sorted(dependants)))
+                # The others up (however long their start takes under load), then its dependants
+                # unavailable all along while it stays missing.
+                wait_for_json(echo, lambda c: missing(c) == sorted(dependants), 15.0,
+                              "exactly %s unavailable without %s" % (dependants, last))
+                shown = commands_for(echo, MISSING_FOR)
+                check(shown and all(set(dependants) <= set(missing(c)) for c in shown),
+                      "without %s the HMI shows %s unavailable"
+                      % (last, missing(shown[-1]) if shown else "nothing"))
+            else:
+                time.sleep(MISSING_FOR)
             for name, process in running.items():
                 check(process.proc.poll() is None, "%s runs without %s" % (name, last))
             started = time.monotonic()
