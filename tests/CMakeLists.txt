@@ -1,5 +1,11 @@
 include(GoogleTest)
 find_program(SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH REQUIRED)
+# The wall-clock curve-warning chain's programs and configuration, as the tests that start it
+# process by process take them: simulator, gateway, fusion, road, cw, hmi, aras-topic, config/.
+set(ARAS_CURVE_WARNING_CHAIN
+    $<TARGET_FILE:aras-ridesim> $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-fusion>
+    $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-hmi>
+    $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR})
 
 add_subdirectory(runtime)
 add_subdirectory(topic)

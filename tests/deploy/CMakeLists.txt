@@ -23,9 +23,7 @@ set_tests_properties(deploy.systemd_units_verify_and_are_confined PROPERTIES TIM
 # the curve warning UNAVAILABLE within 300 ms, a restored one brings it back within 2 s.
 add_test(NAME deploy.two_ecus_survive_a_cut_link
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/multi_ecu_test.py
-                 $<TARGET_FILE:aras-ridesim> $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-fusion>
-                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-hmi>
-                 $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR})
+                 ${ARAS_CURVE_WARNING_CHAIN})
 set_tests_properties(deploy.two_ecus_survive_a_cut_link PROPERTIES TIMEOUT 180
                      ENVIRONMENT "ARAS_DOMAIN_ID=41")
 

@@ -6,8 +6,6 @@ gtest_discover_tests(hmi_unit_tests PROPERTIES TIMEOUT 60)
 
 add_test(NAME hmi.node_shows_a_killed_function_unavailable
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hmi_node_test.py
-                 $<TARGET_FILE:aras-ridesim> $<TARGET_FILE:aras-gateway> $<TARGET_FILE:aras-fusion>
-                 $<TARGET_FILE:aras-road-node> $<TARGET_FILE:aras-cw> $<TARGET_FILE:aras-hmi>
-                 $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR})
+                 ${ARAS_CURVE_WARNING_CHAIN})
 set_tests_properties(hmi.node_shows_a_killed_function_unavailable PROPERTIES TIMEOUT 120
                      ENVIRONMENT "ARAS_DOMAIN_ID=34")
