@@ -81,6 +81,10 @@ int decode_main(const DecodeArguments& args) {
                  static_cast<unsigned long long>(bus->malformed()),
                  bus->last_receive_error().c_str());
   }
+  if (bus->overflowed() > 0) {
+    std::fprintf(stderr, "aras-gateway: %llu frame(s) lost: the receive queue was full\n",
+                 static_cast<unsigned long long>(bus->overflowed()));
+  }
   return 0;
 }
 

@@ -118,9 +118,8 @@ int node_main(const Arguments& args) {
   for (const ReceiveMapping& r : mapping.receive) {
     for (const FieldRule& f : r.fields) {
       auto& ids = bus_options.receive_ids;
-      if (std::find(ids.begin(), ids.end(), f.source.message->id) == ids.end()) {
-        ids.push_back(f.source.message->id);
-      }
+      const CanIdentifier id{f.source.message->id, f.source.message->extended};
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
     }
   }
   const auto bus = open_can_bus(can_url, bus_options);
@@ -178,6 +177,10 @@ int node_main(const Arguments& args) {
     const std::string reason = gateway.health(
         aras::runtime::ns_to_s(static_cast<std::int64_t>(aras::runtime::monotonic_ns())));
     node.set_health(reason.empty() ? HealthState::kOk : HealthState::kDegraded, reason);
+    node.set_metric("frames received [-]", static_cast<double>(gateway.frames_received()));
+    node.set_metric("frames sent [-]", static_cast<double>(gateway.frames_sent()));
+    node.set_metric("frames lost, receive queue full [-]",
+                    static_cast<double>(gateway.frames_overflowed()));
   });
   // Lockstep: a step runs once the frames the simulator sent before it are in.
   if (const std::string channel = bus->lockstep_channel(); !channel.empty()) {

@@ -278,10 +278,14 @@ class SocketCanBus final : public CanBus {
     std::strncpy(request.ifr_name, interface.c_str(), IFNAMSIZ - 1);
     if (ioctl(fd_, SIOCGIFINDEX, &request) < 0) fail("no such CAN interface");
     if (!options.receive_ids.empty()) {
+      // Exact matches on the identifier, its format and "not a remote request": the kernel
+      // keeps such filters in per-identifier tables (/proc/net/can/rcvlist_sff, _eff) instead
+      // of a list it walks for every frame.
       std::vector<can_filter> filters;
-      for (const std::uint32_t id : options.receive_ids) {
+      for (const CanIdentifier& i : options.receive_ids) {
         filters.push_back(
-            {id, id > 0x7FF ? (CAN_EFF_FLAG | CAN_EFF_MASK) : (CAN_EFF_FLAG | CAN_SFF_MASK)});
+            {i.id | (i.extended ? CAN_EFF_FLAG : 0u),
+             (i.extended ? CAN_EFF_MASK : CAN_SFF_MASK) | CAN_EFF_FLAG | CAN_RTR_FLAG});
       }
       if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
                      static_cast<socklen_t>(filters.size() * sizeof(can_filter))) < 0) {
@@ -292,6 +296,7 @@ class SocketCanBus final : public CanBus {
     const int yes = 1;
     setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &errors, sizeof errors);
     setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &yes, sizeof yes);
+    setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &yes, sizeof yes);
     sockaddr_can address{};
     address.can_family = AF_CAN;
     address.can_ifindex = request.ifr_ifindex;
@@ -307,7 +312,7 @@ class SocketCanBus final : public CanBus {
     if (!wait_readable(fd_, timeout_ms)) return false;
     can_frame raw{};
     iovec io{&raw, sizeof raw};
-    char control[CMSG_SPACE(sizeof(timeval))];
+    char control[CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t))];
     msghdr message{};
     message.msg_iov = &io;
     message.msg_iovlen = 1;
@@ -321,6 +326,11 @@ class SocketCanBus final : public CanBus {
         timeval stamp{};
         std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
         frame.timestamp = static_cast<double>(stamp.tv_sec) + stamp.tv_usec * 1e-6;
+      } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+        std::uint32_t dropped = 0;  // the socket's total, wrapping at 2^32
+        std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+        overflowed_ += static_cast<std::uint32_t>(dropped - last_dropped_);
+        last_dropped_ = dropped;
       }
     }
     frame.extended = raw.can_id & CAN_EFF_FLAG;
@@ -343,6 +353,7 @@ class SocketCanBus final : public CanBus {
     }
     return true;
   }
+  std::uint64_t overflowed() const override { return overflowed_; }
 
  private:
   [[noreturn]] void fail(const std::string& why) {
@@ -352,6 +363,8 @@ class SocketCanBus final : public CanBus {
   }
   std::string url_;
   int fd_ = -1;
+  std::uint64_t overflowed_ = 0;
+  std::uint32_t last_dropped_ = 0;  // SO_RXQ_OVFL's count at the last frame
 };
 
 }  // namespace

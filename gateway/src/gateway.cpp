@@ -65,7 +65,7 @@ void Gateway::start() {
 }
 
 void Gateway::receive_loop() {
-  std::uint64_t malformed = 0;
+  std::uint64_t malformed = 0, overflowed = 0;
   while (running_.load()) {
     CanFrame frame;
     // The timeout bounds how long stopping waits for a quiet bus.
@@ -75,6 +75,12 @@ void Gateway::receive_loop() {
       std::lock_guard<std::mutex> lock(mutex_);
       dropped_.count(bus_.last_receive_error(), total - malformed);
       malformed = total;
+    }
+    if (const std::uint64_t total = bus_.overflowed(); total > overflowed) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      dropped_.count("receive queue full (kernel)", total - overflowed);
+      overflowed = total;
+      frames_overflowed_.store(total);
     }
     if (!received) {
       if (bus_.end_of_input()) {

@@ -20,6 +20,17 @@ add_test(NAME gateway.socketcan_backend
          COMMAND sh -c "out=$('$<TARGET_FILE:aras-gateway>' --decode --dbc '${ARAS_SOURCE_CONFIG_DIR}/can/motorcycle.dbc' --can socketcan:vcan0 --timeout 1 2>&1); code=$?; echo \"$out\"; case \"$out\" in *EAFNOSUPPORT*) echo 'SKIP: no SocketCAN in this kernel'; exit 77;; esac; case \"$out\" in *'no such CAN interface'*) echo 'SKIP: no vcan0 interface'; exit 77;; esac; [ $code -eq 1 ]")
 set_tests_properties(gateway.socketcan_backend PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30)
 
+# SocketCAN on a real kernel: Debian's own (deploy/aras fetches it into test-kernel/) under qemu,
+# the gateway on a vcan0 there: decoding, kernel filters, transmissions, error frames. About 15 s;
+# skips with one line where qemu or the kernel is missing.
+add_test(NAME gateway.socketcan_on_debians_kernel
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_kernel_test.py
+                 ${CMAKE_BINARY_DIR}/test-kernel $<TARGET_FILE:aras-gateway>
+                 $<TARGET_FILE:aras-hmi> $<TARGET_FILE:aras-topic> ${ARAS_SOURCE_CONFIG_DIR}
+                 ${ARAS_GENERATED_CONFIG_DIR})
+set_tests_properties(gateway.socketcan_on_debians_kernel PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 900)
+
 if(CLANGXX_14)
   aras_add_fuzzer(fuzz_can_decoder HARNESS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can_decoder.cpp
                   CORES aras_gateway_core aras_config

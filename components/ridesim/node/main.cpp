@@ -167,7 +167,8 @@ int run(const Arguments& args) {
     if (!candump) throw ConfigError(url + ": cannot write the candump log");
   } else {
     aras::gateway::CanBusOptions bus_options;
-    if (const auto* hmi = dbc.message("HMI_Command")) bus_options.receive_ids = {hmi->id};
+    if (const auto* hmi = dbc.message("HMI_Command"))
+      bus_options.receive_ids = {{hmi->id, hmi->extended}};
     bus = aras::gateway::open_can_bus(url, bus_options);
   }
 

@@ -21,8 +21,19 @@ class CanBusError : public aras::runtime::UserError {
   using UserError::UserError;
 };
 
+// A frame identifier as the DBC names it: 11 bits, or 29 with `extended`.
+struct CanIdentifier {
+  std::uint32_t id = 0;  // [-]
+  bool extended = false;
+  bool operator==(const CanIdentifier& other) const {
+    return id == other.id && extended == other.extended;
+  }
+};
+
 struct CanBusOptions {
-  std::vector<std::uint32_t> receive_ids;         // kernel filter (socketcan); empty = everything
+  // socketcan: the kernel passes only data frames of these identifiers (and error frames); empty
+  // = every frame. Other backends receive everything.
+  std::vector<CanIdentifier> receive_ids;
   bool replay_realtime = true;                    // candump: keep the recorded pace, else flat out
   std::string multicast_interface = "127.0.0.1";  // udp-multicast: interface to send on
 };
@@ -38,6 +49,9 @@ class CanBus {
   virtual bool end_of_input() const { return false; }
   // Frames the backend itself rejected as malformed (bad datagrams, bad log lines).
   virtual std::uint64_t malformed() const { return 0; }
+  // Frames the kernel dropped because this reader's receive queue was full (socketcan: the
+  // socket's SO_RXQ_OVFL count), since the bus was opened; only receive() updates it.
+  virtual std::uint64_t overflowed() const { return 0; }
   // The name under which lockstep runs count this bus's frames, the same in every process on
   // it ("can:udp-multicast://239.74.163.2:43113"); empty for a replay, which cannot take part.
   virtual std::string lockstep_channel() const { return ""; }

@@ -98,6 +98,8 @@ class Gateway {
 
   std::uint64_t drops() const;          // frames and samples not passed on, since start [-]
   std::uint64_t send_failures() const;  // [-]
+  // Frames the kernel dropped before the gateway read them (its receive queue was full) [-]
+  std::uint64_t frames_overflowed() const { return frames_overflowed_.load(); }
   // Empty when all is well; else why the gateway is DEGRADED at `now` [s, monotonic]: the
   // messages overdue, the drops, lost frames and failed sends of the last second, a replay that
   // finished.
@@ -134,7 +136,7 @@ class Gateway {
 
   std::atomic<bool> running_{false};
   std::atomic<bool> input_ended_{false};
-  std::atomic<std::uint64_t> frames_received_{0}, frames_sent_{0};
+  std::atomic<std::uint64_t> frames_received_{0}, frames_sent_{0}, frames_overflowed_{0};
   std::function<void()> on_each_frame_;
   std::thread receiver_;
 };
