@@ -2,7 +2,10 @@
 towards the curve of config/maps/approach_curve.xodr (lockstep_rider, which also records what it
 receives), the road node and the cw node. Two runs, the second with a CPU hog on one core, must
 give bit-identical warnings and preview manoeuvres at the same simulated instants; and a
-participant that dies mid-run is named by the owner, which fails instead of hanging.
+participant that dies mid-run is named by the owner, which fails instead of hanging. The owner
+that dies mid-run: every participant says so and exits 1 within 5 s (2 s measured)
+instead of waiting for a step that never comes; an owner that ends its
+run, or is stopped, leaves them running.
 
 usage: lockstep_test.py ARAS_CLOCK LOCKSTEP_RIDER ARAS_ROAD_NODE ARAS_CW
 """
@@ -43,6 +46,7 @@ def run_once(clock, rider, road_node, cw, hog=False):
         check(code == 0, "aras-clock exit %d: %s" % (code, " | ".join(owner.stderr_lines[-3:])))
         end = owner.wait_json(lambda e: e.get("event") == "end", 5, "end summary")
         time.sleep(0.5)  # the last step's output reaches the recorder
+        check_still_running(nodes, "the owner ended its run")
         lines = []
         while True:
             line = nodes[0].next_line(0.2)
@@ -56,6 +60,41 @@ def run_once(clock, rider, road_node, cw, hog=False):
         if hog_process is not None:
             hog_process.kill()
             hog_process.wait()
+
+
+def check_still_running(nodes, after):
+    time.sleep(2.0)  # longer than a follower waits for a lost owner (1 s) after its lease
+    ended = [f"{n.name} (exit {n.proc.poll()}: {' | '.join(n.stderr_lines[-2:])})"
+             for n in nodes if n.proc.poll() is not None]
+    check(not ended, f"{after}, and participants ended: {ended}")
+
+
+def check_owner_lost(clock, rider, road_node, cw):
+    """The owner killed mid-run, then stopped with SIGTERM mid-run."""
+    for how in (signal.SIGKILL, signal.SIGTERM):
+        nodes = start_chain(rider, road_node, cw)
+        try:
+            owner = Process([clock, "--step", "0.01", "--duration", "60", "--real-time-factor",
+                             "1", "--participants", "rider,road,cw"], name="aras-clock")
+            time.sleep(3)
+            killed = time.monotonic()
+            owner.proc.send_signal(how)
+            owner.wait(10)
+            if how == signal.SIGTERM:
+                check_still_running(nodes, "the owner was stopped")
+                continue
+            for node in nodes:
+                code = node.wait(10)
+                took = time.monotonic() - killed
+                time.sleep(0.2)  # its last stderr line read
+                message = " | ".join(node.stderr_lines[-2:])
+                check(code == 1 and "its owner is gone after step" in message,
+                      f"{node.name}: exit {code} after the owner was killed: {message}")
+                check(took < 5.0, f"{node.name} ended {took:.1f} s after the owner was killed")
+            print(f"owner killed: every participant ended within {took:.1f} s: {message}")
+        finally:
+            for process in reversed(nodes):
+                process.stop()
 
 
 def check_chain_warned(lines):
@@ -110,4 +149,5 @@ def main(clock, rider, road_node, cw):
 
 if __name__ == "__main__":
     main(*sys.argv[1:5])
+    check_owner_lost(*sys.argv[1:5])
     print("lockstep: passed")

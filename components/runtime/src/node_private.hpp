@@ -43,6 +43,7 @@ struct Node::SimulatedTime {
   std::optional<aras::msg::Clock> pending;
   std::uint64_t step = 0;
   bool started = false;
+  bool ended = false;  // the owner announced the end of its run (Clock::last)
   // Lockstep follower: "step done" (and, before the first step, "joining").
   std::unique_ptr<Publisher<aras::msg::ClockAckPubSubType>> ack_writer;
   aras::msg::ClockAck ack;

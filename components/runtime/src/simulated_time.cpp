@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include "aras/runtime/log.hpp"
 #include "node_private.hpp"
@@ -15,6 +16,9 @@ constexpr std::uint64_t kPollNs = 50'000'000;  // wall-clock checks while waitin
 // ... while a step waits for a channel outside DDS, which wakes nothing
 constexpr std::uint64_t kChannelPollNs = 500'000;
 constexpr std::uint64_t kJoinRepeatNs = 200'000'000;  // until the owner has matched our ack
+// A follower's clock owner unmatched this long mid-run is gone, not a discovery blip; it is
+// unmatched at once when it exits, within its 0.5 s participant lease when it is killed.
+constexpr std::uint64_t kOwnerGoneNs = 1'000'000'000;
 
 std::uint64_t seconds_ns(double seconds) {
   return static_cast<std::uint64_t>(std::max<std::int64_t>(0, s_to_ns(seconds)));
@@ -84,6 +88,7 @@ Node::SimulatedTime::SimulatedTime(Node& node) {
   const std::string clock_topic(bus::kClock.name());
   clock_input = std::make_unique<Subscription<aras::msg::ClockPubSubType>>(
       clock_topic, node.clock_, 0.0, 0.0, 0.0, false, wake, [this](const aras::msg::Clock& sample) {
+        if (sample.last()) ended = true;
         if (sample.step() > step && (!pending || sample.step() > pending->step())) {
           pending = sample;
         }
@@ -169,13 +174,28 @@ int Node::spin_follower() {
   const std::uint64_t patience = seconds_ns(options_.lockstep_timeout);
   Watchdog watchdog;
   std::uint64_t next_join = monotonic_ns();
-  std::uint64_t waiting_since = 0;
+  std::uint64_t waiting_since = 0, owner_lost_since = 0;
   bool reported = false;
   while (!stop_.load()) {
     run_posted();
     sim.clock_input->process();
     take_inputs();
     std::uint64_t now = monotonic_ns();
+    if (sim.step > 0 && !sim.ended && sim.clock_input->matched_writers() == 0) {
+      if (owner_lost_since == 0) owner_lost_since = now;
+      if (now - owner_lost_since > kOwnerGoneNs) {
+        char what[200];
+        std::snprintf(what, sizeof what,
+                      "aras/clock: its owner is gone after step %llu (t = %.3f s) without ending "
+                      "its run (no writer for %.1f s)",
+                      static_cast<unsigned long long>(sim.step),
+                      ns_to_s(static_cast<std::int64_t>(clock_.now_ns())),
+                      ns_to_s(static_cast<std::int64_t>(kOwnerGoneNs)));
+        throw NodeError(what);
+      }
+    } else {
+      owner_lost_since = 0;
+    }
     if (sim.pending) {
       const aras::msg::Clock& tick = *sim.pending;
       const bool in_lockstep = participant && tick.lockstep();
@@ -282,6 +302,12 @@ int Node::spin_owner() {
         wait_until(std::min({due, watchdog.kick()}));
       }
     }
+  }
+  // The end announced, so that followers do not take it for the owner's death.
+  if (sim.tick.step() > 0) {
+    sim.tick.last(true);
+    sim.clock_writer->publish(sim.tick, sim.tick.time_ns());
+    sim.clock_writer->writer()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   }
   return 0;
 }

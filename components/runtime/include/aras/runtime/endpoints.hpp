@@ -139,6 +139,9 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   }
   // Keyed topics with a deadline: the instances whose last sample is older than it.
   std::vector<std::string> silent_instances() const;
+  // Writers matched now (discovered, and not gone: an orderly unmatch or its participant's
+  // lease expired) [-]; any thread.
+  std::int32_t matched_writers() const { return matched_writers_.load(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader*) override;
   void on_requested_deadline_missed(
