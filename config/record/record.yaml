@@ -10,6 +10,6 @@ record:
   chunk_size: 1048576       # a chunk is compressed and written at this size [B]
   chunk_duration: 1.0       # and at least this often: killed, at most this much is lost [s]
   queue_capacity: 4096      # samples between the bus and the file thread; full: dropped, counted
-  sample_reserve: 1024      # bytes reserved per queued sample (grows for larger ones) [B]
+  sample_reserve: 1024      # the queue holds queue_capacity x this many payload bytes, shared [B]
   rotate_size: 0            # a new file past this size, 0 never [B]
   rotate_duration: 0.0      # a new file past this much log time, 0 never [s]

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -82,6 +83,47 @@ TEST(Recorder, AFullQueueDropsAndCountsNeverLosesSilently) {
   const mcap::ReadResult r = read_file(options.output, &messages);
   EXPECT_TRUE(r.complete) << r.error;
   EXPECT_EQ(messages, accepted);
+}
+
+// The payload room is shared and wraps: samples of any size, most larger than sample_reserve,
+// come out byte for byte and in order, and one larger than the whole room is dropped, counted.
+TEST(Recorder, SamplesOfAnySizeShareTheQueuesBytesAndComeOutIntact) {
+  RecorderOptions options;
+  options.output = temp_path("sizes.mcap");
+  options.queue_capacity = 16;
+  options.sample_reserve = 256;  // 4 KiB of payload room
+  std::vector<std::vector<std::uint8_t>> accepted;
+  std::uint64_t dropped_too_large = 0;
+  {
+    Recorder recorder(options, {});
+    const std::size_t t =
+        recorder.add_topic("aras/a", "m::A", "module m { struct A { long x; }; };", {});
+    for (std::uint32_t i = 0; i < 3000; ++i) {
+      std::vector<std::uint8_t> payload((i * 977) % 3000);  // 0 B to 2999 B, well mixed
+      for (std::size_t b = 0; b < payload.size(); ++b)
+        payload[b] = static_cast<std::uint8_t>(i * 31 + b);
+      if (recorder.push(t, i, i, i, payload.data(), payload.size())) accepted.push_back(payload);
+    }
+    std::vector<std::uint8_t> too_large(4097, 7);
+    dropped_too_large =
+        recorder.push(t, 9999, 9999, 9999, too_large.data(), too_large.size()) ? 0 : 1;
+    recorder.close();
+    EXPECT_EQ(recorder.counts().written, accepted.size());
+  }
+  EXPECT_EQ(dropped_too_large, 1u) << "4097 B cannot fit in 4096 B of room";
+  EXPECT_GT(accepted.size(), 100u);
+  mcap::FileReadable in(options.output);
+  mcap::ReadHandlers handlers;
+  std::size_t n = 0, wrong = 0;
+  handlers.message = [&](const mcap::MessageRecord& m) {
+    if (n >= accepted.size() || m.size != accepted[n].size() ||
+        !std::equal(accepted[n].begin(), accepted[n].end(), m.data))
+      ++wrong;
+    ++n;
+  };
+  EXPECT_TRUE(mcap::read_records(in, handlers).complete);
+  EXPECT_EQ(n, accepted.size());
+  EXPECT_EQ(wrong, 0u) << "a payload changed in the queue";
 }
 
 TEST(Recorder, RotatesBySizeEachFileCompleteWithItsSchemasAndChannels) {

@@ -1,6 +1,8 @@
 #include "aras/record/recorder.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace aras::record {
@@ -18,7 +20,7 @@ RecorderOptions load_recorder_options(const runtime::ConfigNode& config) {
   o.chunk_size = static_cast<std::size_t>(r.integer_or("chunk_size", 1 << 20, 1024, 64 << 20));
   o.chunk_duration = r.number_or("chunk_duration", o.chunk_duration, 0.01, 60.0);
   o.queue_capacity = static_cast<std::size_t>(r.integer_or("queue_capacity", 4096, 16, 1'000'000));
-  o.sample_reserve = static_cast<std::size_t>(r.integer_or("sample_reserve", 1024, 0, 1 << 20));
+  o.sample_reserve = static_cast<std::size_t>(r.integer_or("sample_reserve", 1024, 64, 1 << 20));
   o.rotate_size = static_cast<std::uint64_t>(r.integer_or("rotate_size", 0, 0, 1LL << 42));
   o.rotate_duration = r.number_or("rotate_duration", 0.0, 0.0, 1e6);
   return o;
@@ -27,7 +29,7 @@ RecorderOptions load_recorder_options(const runtime::ConfigNode& config) {
 Recorder::Recorder(RecorderOptions options, std::map<std::string, std::string> metadata)
     : options_(std::move(options)), metadata_(std::move(metadata)) {
   ring_.resize(options_.queue_capacity);
-  for (Slot& s : ring_) s.payload.reserve(options_.sample_reserve);
+  payloads_.resize(std::max<std::size_t>(options_.queue_capacity * options_.sample_reserve, 1));
   open_file(0);
   thread_ = std::thread([this] { run(); });
 }
@@ -104,7 +106,11 @@ bool Recorder::push(std::size_t topic, std::uint32_t sequence, std::uint64_t log
                     std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (stopping_ || !error_.empty() || count_ == ring_.size() || topic >= topics_.size()) {
+    const std::uint64_t room = payloads_.size();
+    std::uint64_t start = write_;
+    if (start % room + size > room) start += room - start % room;  // from the beginning
+    if (stopping_ || !error_.empty() || count_ == ring_.size() || topic >= topics_.size() ||
+        size > room || start + size - read_ > room) {
       ++counts_.dropped;
       return false;
     }
@@ -113,7 +119,10 @@ bool Recorder::push(std::size_t topic, std::uint32_t sequence, std::uint64_t log
     s.sequence = sequence;
     s.log_time = log_time;
     s.publish_time = publish_time;
-    s.payload.assign(data, data + size);  // within its reserve: no allocation
+    s.start = start;
+    s.size = size;
+    if (size > 0) std::memcpy(payloads_.data() + start % room, data, size);
+    write_ = start + size;
     ++count_;
   }
   wake_.notify_one();
@@ -129,7 +138,8 @@ void Recorder::run() {
       if (count_ == 0) return;  // stopping, everything written
       at = head_;
     }
-    const Slot& s = ring_[at];  // push() writes only behind head_ + count_: this one is ours
+    // push() writes only behind head_ + count_ and outside [read_, write_): this one is ours.
+    const Slot& s = ring_[at];
     try {
       if (counts_.written == 0 && counts_.files == 1) file_start_ = s.log_time;
       const bool rotate =
@@ -140,16 +150,18 @@ void Recorder::run() {
         close_file();
         open_file(s.log_time);
       }
-      writer_->write(channels_[s.topic], s.sequence, s.log_time, s.publish_time, s.payload.data(),
-                     s.payload.size());
+      writer_->write(channels_[s.topic], s.sequence, s.log_time, s.publish_time,
+                     payloads_.data() + s.start % payloads_.size(), s.size);
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(mutex_);
       error_ = counts_.file + ": " + e.what();
       counts_.dropped += count_;
       count_ = 0;
+      read_ = write_;
       return;
     }
     const std::lock_guard<std::mutex> lock(mutex_);
+    read_ = s.start + s.size;
     head_ = (head_ + 1) % ring_.size();
     --count_;
     ++counts_.written;

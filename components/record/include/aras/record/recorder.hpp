@@ -1,6 +1,7 @@
 // The recorder's core: samples in (from any thread), MCAP files out, on a thread of its own so
-// that compression and disk never hold up the bus. The queue between them is bounded and
-// allocated once; a sample that finds it full is dropped and counted, never lost silently. One
+// that compression and disk never hold up the bus. The queue between them is bounded, in samples
+// and in bytes, and allocated once; a sample that finds it full is dropped and counted, never
+// lost silently. One
 // channel per topic (message encoding "cdr": the payload as received), one schema per IDL type;
 // rotation to a new file by size or by log time, each file complete in itself.
 #pragma once
@@ -29,9 +30,11 @@ struct RecorderOptions {
   std::size_t chunk_size = 1 << 20;   // [B] 1 KiB-64 MiB
   double chunk_duration = 1.0;        // a chunk reaches the disk at least this often [s]
   std::size_t queue_capacity = 4096;  // samples between the bus and the file [-]
-  std::size_t sample_reserve = 1024;  // bytes reserved per queued sample, grows if needed [B]
-  std::uint64_t rotate_size = 0;      // a new file past this size, 0 never [B]
-  double rotate_duration = 0.0;       // a new file past this much log time, 0 never [s]
+  // The queue's payload room is queue_capacity x sample_reserve bytes, shared: a larger sample
+  // takes more of it, and a sample larger than all of it is dropped [B] 64-1 MiB.
+  std::size_t sample_reserve = 1024;
+  std::uint64_t rotate_size = 0;  // a new file past this size, 0 never [B]
+  double rotate_duration = 0.0;   // a new file past this much log time, 0 never [s]
 };
 
 // The `record:` section of config/record/record.yaml (keys as above; paths relative to the file).
@@ -75,7 +78,8 @@ class Recorder {
     std::size_t topic = 0;
     std::uint32_t sequence = 0;
     std::uint64_t log_time = 0, publish_time = 0;
-    std::vector<std::uint8_t> payload;
+    std::uint64_t start = 0;  // of its payload, a position in the byte stream (see payloads_)
+    std::size_t size = 0;     // [B]
   };
   void run();
   void open_file(std::uint64_t log_time);
@@ -87,6 +91,13 @@ class Recorder {
   std::vector<Topic> topics_;
   std::vector<Slot> ring_;
   std::size_t head_ = 0, count_ = 0;  // the oldest queued slot, slots queued
+  // The payloads, in the order queued: positions grow without end and map to payloads_ modulo
+  // its size; [read_, write_) is queued. A payload never wraps: one that does not fit before the
+  // end starts at the beginning, and the bytes it skips are freed with it. A slot's bytes are
+  // held from its push to its write, so memory stays what the constructor allocated, whatever
+  // sizes the samples have.
+  std::vector<std::uint8_t> payloads_;
+  std::uint64_t read_ = 0, write_ = 0;  // [B]
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
