@@ -236,6 +236,12 @@ class UdpMulticastBus final : public CanBus {
     return true;
   }
   std::uint64_t malformed() const override { return malformed_; }
+  std::uint64_t discard_queued() override {
+    std::uint64_t discarded = 0;
+    char byte;
+    while (wait_readable(fd_, 0) && recv(fd_, &byte, 1, MSG_TRUNC) >= 0) ++discarded;
+    return discarded;
+  }
   std::string lockstep_channel() const override { return "can:" + url_; }
 
  private:
@@ -354,6 +360,13 @@ class SocketCanBus final : public CanBus {
     return true;
   }
   std::uint64_t overflowed() const override { return overflowed_; }
+  std::uint64_t discard_queued() override {
+    std::uint64_t discarded = 0;
+    CanFrame frame;
+    while (receive(frame, 0)) ++discarded;
+    overflowed_ = 0;  // what overflowed before now was part of that backlog
+    return discarded;
+  }
 
  private:
   [[noreturn]] void fail(const std::string& why) {

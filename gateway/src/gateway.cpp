@@ -3,6 +3,7 @@
 #include "aras/gateway/candump.hpp"
 #include "aras/gateway/frame_check.hpp"
 #include "aras/runtime/clock.hpp"
+#include "aras/runtime/log.hpp"
 
 namespace aras::gateway {
 
@@ -60,6 +61,11 @@ Gateway::~Gateway() {
 }
 
 void Gateway::start() {
+  if (const std::uint64_t stale = bus_.discard_queued(); stale > 0) {
+    runtime::log(runtime::LogLevel::kInfo, std::to_string(stale) +
+                                               " CAN frame(s) queued before the start discarded: "
+                                               "they would pass for current");
+  }
   running_.store(true);
   receiver_ = std::thread([this] { receive_loop(); });
 }

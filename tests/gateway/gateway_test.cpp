@@ -1,6 +1,7 @@
 // The gateway core against an in-memory CAN bus: frames through the receive thread into queued
 // topic samples, drops counted and named per message and reason, the bounded queue, transmitted
-// frames protected end to end, refused sends and a finished replay in health.
+// frames protected end to end, refused sends and a finished replay in health; and against a
+// loopback udp-multicast bus, the backlog of before its start discarded.
 #include "aras/gateway/gateway.hpp"
 
 #include <gtest/gtest.h>
@@ -99,6 +100,25 @@ TEST(Gateway, ReceiveThreadQueuesSamplesAndReportsTheEndOfAReplay) {
   std::size_t lines = 0;
   for (char c : record.str()) lines += c == '\n';
   EXPECT_EQ(lines, 6u) << "every frame recorded";
+}
+
+// Frames that arrived while the node started are not published as current: a real bus (the
+// udp-multicast one, on loopback) with a backlog before start(), then one frame after it.
+TEST(Gateway, FramesQueuedBeforeTheStartAreDiscarded) {
+  const std::string url = "udp-multicast://239.74.163.36:43218";
+  const auto bus = open_can_bus(url, {});
+  const auto sender = open_can_bus(url, {});
+  E2eProtector protector;
+  for (int i = 0; i < 5; ++i)
+    ASSERT_TRUE(sender->send(frame_of("IMU_Rates", {{"IMU_YawRate", 100}}, protector)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the backlog in the kernel
+  Gateway gateway(dbc(), shipped(), *bus, nullptr);
+  gateway.start();
+  ASSERT_TRUE(sender->send(frame_of("IMU_Accel", {{"IMU_AccelZ", 9810}}, protector)));
+  for (int i = 0; i < 200 && gateway.frames_received() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // any other frame would be in
+  EXPECT_EQ(gateway.frames_received(), 1u) << "the 5 queued before start() dropped";
 }
 
 TEST(Gateway, DropsAreCountedPerMessageAndReasonAndReportedPerSecond) {

@@ -47,6 +47,10 @@ class CanBus {
   // False if the frame could not be sent (with the reason in last_error()).
   virtual bool send(const CanFrame& frame) = 0;
   virtual bool end_of_input() const { return false; }
+  // Drops, without a look, the frames the kernel queued for this reader so far, and returns how
+  // many: those that arrived while the node started would otherwise go out as current samples.
+  // A replay has no queue and keeps every frame.
+  virtual std::uint64_t discard_queued() { return 0; }
   // Frames the backend itself rejected as malformed (bad datagrams, bad log lines).
   virtual std::uint64_t malformed() const { return 0; }
   // Frames the kernel dropped because this reader's receive queue was full (socketcan: the

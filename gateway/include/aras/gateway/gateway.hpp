@@ -73,7 +73,8 @@ class Gateway {
   Gateway(const Gateway&) = delete;
   Gateway& operator=(const Gateway&) = delete;
 
-  // Starts the receive thread: frames from the bus into on_frame() at monotonic time.
+  // Starts the receive thread: frames from the bus into on_frame() at monotonic time; those the
+  // bus queued before are dropped (CanBus::discard_queued) and the number logged.
   void start();
   // One frame as the receive thread handles it (tests call it directly): recorded, checked,
   // assembled, and the samples it completes queued, or counted as a drop with its reason.
