@@ -51,3 +51,11 @@ add_test(NAME deploy.dds_security_admits_only_what_each_identity_is_granted
                  ${CMAKE_SOURCE_DIR}/deploy/dds-security ${CMAKE_BINARY_DIR} ${ARAS_SOURCE_CONFIG_DIR})
 set_tests_properties(deploy.dds_security_admits_only_what_each_identity_is_granted PROPERTIES
                      TIMEOUT 300 ENVIRONMENT "ARAS_DOMAIN_ID=44")
+
+# The soak, short: the demo's chain in lockstep for 120 simulated seconds on a long road of
+# S-bends, no process's RSS growing by more than 8 MB after the first 30 % of the run. The hour
+# is a benchmark run by hand (tests/deploy/soak.py BUILD 3600).
+add_test(NAME deploy.soak_short_keeps_every_process_rss_flat
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/soak.py ${CMAKE_BINARY_DIR} 120 8)
+set_tests_properties(deploy.soak_short_keeps_every_process_rss_flat PROPERTIES TIMEOUT 900
+                     ENVIRONMENT "ARAS_DOMAIN_ID=47")

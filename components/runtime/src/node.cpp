@@ -62,6 +62,19 @@ void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
   qos.history().depth = kLockstepHistoryDepth;
 }
 
+// A keyed topic holds one instance per component or function. Fast DDS's default room, 10
+// instances, is the demo's process count exactly: the samples of an 11th writer would be refused
+// ("History has reached the maximum number of instances") and, in lockstep, stall the run.
+constexpr std::int32_t kMaxInstances = 64;
+
+void make_room_for_instances(dds::DataReaderQos& qos) {
+  auto& limits = qos.resource_limits();
+  if (qos.history().kind == dds::KEEP_LAST_HISTORY_QOS)
+    limits.max_samples_per_instance = qos.history().depth;
+  limits.max_instances = kMaxInstances;
+  limits.max_samples = kMaxInstances * limits.max_samples_per_instance;
+}
+
 }  // namespace
 
 Node::Node(NodeOptions options) : Node(std::move(options), std::nullopt) {}
@@ -175,12 +188,14 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
 
 void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
                          SubscriptionBase* subscription) {
+  const bool keyed = type->m_isGetKeyDefined;  // `type` may be gone once registered
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataReaderQos qos;
   if (subscriber_->get_datareader_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
     throw NodeError(options_.dds_topic_profiles_file + ": no data_reader profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
+  if (keyed) make_room_for_instances(qos);
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));
   subscription->attach(reader);

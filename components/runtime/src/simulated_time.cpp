@@ -16,6 +16,11 @@ constexpr std::uint64_t kPollNs = 50'000'000;  // wall-clock checks while waitin
 // ... while a step waits for a channel outside DDS, which wakes nothing
 constexpr std::uint64_t kChannelPollNs = 500'000;
 constexpr std::uint64_t kJoinRepeatNs = 200'000'000;  // until the owner has matched our ack
+// A step's ack, and the owner's step, sent again while the other side has not answered: a
+// message the transport lost must not stall the run (seen in long runs over Fast DDS's shared
+// memory: the owner waited for ever for an ack the participant had sent). Both sides ignore
+// what they already have.
+constexpr std::uint64_t kRepeatNs = 1'000'000'000;
 // A follower's clock owner unmatched this long mid-run is gone, not a discovery blip; it is
 // unmatched at once when it exits, within its 0.5 s participant lease when it is killed.
 constexpr std::uint64_t kOwnerGoneNs = 1'000'000'000;
@@ -173,7 +178,7 @@ int Node::spin_follower() {
   const bool participant = clock_.mode() == ClockMode::kLockstep;
   const std::uint64_t patience = seconds_ns(options_.lockstep_timeout);
   Watchdog watchdog;
-  std::uint64_t next_join = monotonic_ns();
+  std::uint64_t next_ack = monotonic_ns();  // the join, or the last step's ack, again
   std::uint64_t waiting_since = 0, owner_lost_since = 0;
   bool reported = false;
   while (!stop_.load()) {
@@ -210,6 +215,7 @@ int Node::spin_follower() {
           sim.ack.step(step);
           sim.ack.published(to_idl(own_marks()));
           sim.ack_writer->publish(sim.ack);
+          next_ack = monotonic_ns() + kRepeatNs;
         }
         waiting_since = 0;
         reported = false;
@@ -222,12 +228,15 @@ int Node::spin_follower() {
         reported = true;
       }
     }
-    // Joining: repeated until the first step, since the owner may not have matched us yet.
-    if (participant && sim.step == 0 && now >= next_join) {
-      sim.ack.step(0);
-      sim.ack.published(to_idl(own_marks()));
+    // Joining: repeated until the first step, since the owner may not have matched us yet;
+    // then the last step's ack while no next step comes.
+    if (participant && now >= next_ack && (sim.step == 0 || !sim.pending)) {
+      if (sim.step == 0) {
+        sim.ack.step(0);
+        sim.ack.published(to_idl(own_marks()));
+      }
       sim.ack_writer->publish(sim.ack);
-      next_join = now + kJoinRepeatNs;
+      next_ack = now + (sim.step == 0 ? kJoinRepeatNs : kRepeatNs);
     }
     const bool step_waits = sim.pending.has_value() && !received_channels_.empty();
     wait_until(std::min(watchdog.kick(), monotonic_ns() + (step_waits ? kChannelPollNs : kPollNs)));
@@ -241,15 +250,22 @@ int Node::spin_owner() {
   LockstepBarrier& barrier = *sim.barrier;
   const std::uint64_t patience = seconds_ns(options_.lockstep_timeout);
   Watchdog watchdog;
-  // Waits on the wall clock until `done`, taking acks and inputs; false when the wall-clock
-  // patience ran out.
-  const auto await = [&](const std::function<bool()>& done) {
+  // Waits on the wall clock until `done`, taking acks and inputs, calling `again` (if any) every
+  // kRepeatNs; false when the wall-clock patience ran out.
+  const auto await = [&](const std::function<bool()>& done,
+                         const std::function<void()>& again = nullptr) {
     const std::uint64_t give_up = monotonic_ns() + patience;
+    std::uint64_t next_again = monotonic_ns() + kRepeatNs;
     while (!stop_.load()) {
       sim.acks->process();
       take_inputs();
       if (done()) return true;
-      if (monotonic_ns() > give_up) return false;
+      const std::uint64_t now = monotonic_ns();
+      if (now > give_up) return false;
+      if (again && now >= next_again) {
+        again();
+        next_again = now + kRepeatNs;
+      }
       const std::uint64_t poll = received_channels_.empty() ? kPollNs : kChannelPollNs;
       wait_until(std::min(watchdog.kick(), monotonic_ns() + poll));
     }
@@ -286,7 +302,8 @@ int Node::spin_owner() {
     sim.tick.published(to_idl(published));
     barrier.begin(step);
     sim.clock_writer->publish(sim.tick, time_ns);
-    if (run.lockstep && !await([&] { return barrier.not_done(step).empty(); })) {
+    if (run.lockstep && !await([&] { return barrier.not_done(step).empty(); },
+                               [&] { sim.clock_writer->publish(sim.tick, time_ns); })) {
       std::snprintf(
           what, sizeof what, "lockstep: no ack of step %llu (t = %.3f s) from %s within %.1f s",
           static_cast<unsigned long long>(step), ns_to_s(static_cast<std::int64_t>(time_ns)),
