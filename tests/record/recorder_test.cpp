@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "aras/mcap/reader.hpp"
 #include "aras/record/idl_schema.hpp"
@@ -102,7 +104,15 @@ TEST(Recorder, SamplesOfAnySizeShareTheQueuesBytesAndComeOutIntact) {
       std::vector<std::uint8_t> payload((i * 977) % 3000);  // 0 B to 2999 B, well mixed
       for (std::size_t b = 0; b < payload.size(); ++b)
         payload[b] = static_cast<std::uint8_t>(i * 31 + b);
-      if (recorder.push(t, i, i, i, payload.data(), payload.size())) accepted.push_back(payload);
+      // Refused while the room is full: again once the file thread has written some, so that
+      // every size goes through, however fast this machine writes.
+      for (int tries = 0; tries < 10000; ++tries) {
+        if (recorder.push(t, i, i, i, payload.data(), payload.size())) {
+          accepted.push_back(payload);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
     }
     std::vector<std::uint8_t> too_large(4097, 7);
     dropped_too_large =
@@ -111,7 +121,7 @@ TEST(Recorder, SamplesOfAnySizeShareTheQueuesBytesAndComeOutIntact) {
     EXPECT_EQ(recorder.counts().written, accepted.size());
   }
   EXPECT_EQ(dropped_too_large, 1u) << "4097 B cannot fit in 4096 B of room";
-  EXPECT_GT(accepted.size(), 100u);
+  EXPECT_EQ(accepted.size(), 3000u);
   mcap::FileReadable in(options.output);
   mcap::ReadHandlers handlers;
   std::size_t n = 0, wrong = 0;

@@ -107,6 +107,7 @@ bool Recorder::push(std::size_t topic, std::uint32_t sequence, std::uint64_t log
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t room = payloads_.size();
+    if (count_ == 0) read_ = write_ = 0;  // empty: a whole lap for it, none lost to skipping
     std::uint64_t start = write_;
     if (start % room + size > room) start += room - start % room;  // from the beginning
     if (stopping_ || !error_.empty() || count_ == ring_.size() || topic >= topics_.size() ||
