@@ -9,9 +9,9 @@ mkdir -p /proc /sys /dev
 mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
+# The initramfs itself is writable: /tmp is not mounted over, since the programs may live there.
 mkdir -p /dev/shm /tmp
 mount -t tmpfs shm /dev/shm # Fast DDS's shared-memory transport
-mount -t tmpfs tmp /tmp
 . /guest.env
 
 fail() {

@@ -3,7 +3,7 @@ towards the curve of config/maps/approach_curve.xodr (lockstep_rider, which also
 receives), the road node and the cw node. Two runs, the second with a CPU hog on one core, must
 give bit-identical warnings and preview manoeuvres at the same simulated instants; and a
 participant that dies mid-run is named by the owner, which fails instead of hanging. The owner
-that dies mid-run: every participant says so and exits 1 within 5 s (2 s measured)
+that dies mid-run: every participant says so and exits 1 within 8 s (4 s measured)
 instead of waiting for a step that never comes; an owner that ends its
 run, or is stopped, leaves them running.
 
@@ -63,7 +63,7 @@ def run_once(clock, rider, road_node, cw, hog=False):
 
 
 def check_still_running(nodes, after):
-    time.sleep(2.0)  # longer than a follower waits for a lost owner (1 s) after its lease
+    time.sleep(4.0)  # longer than a follower waits for a lost owner (3 s) after its lease
     ended = [f"{n.name} (exit {n.proc.poll()}: {' | '.join(n.stderr_lines[-2:])})"
              for n in nodes if n.proc.poll() is not None]
     check(not ended, f"{after}, and participants ended: {ended}")
@@ -90,7 +90,7 @@ def check_owner_lost(clock, rider, road_node, cw):
                 message = " | ".join(node.stderr_lines[-2:])
                 check(code == 1 and "its owner is gone after step" in message,
                       f"{node.name}: exit {code} after the owner was killed: {message}")
-                check(took < 5.0, f"{node.name} ended {took:.1f} s after the owner was killed")
+                check(took < 8.0, f"{node.name} ended {took:.1f} s after the owner was killed")
             print(f"owner killed: every participant ended within {took:.1f} s: {message}")
         finally:
             for process in reversed(nodes):

@@ -21,9 +21,10 @@ constexpr std::uint64_t kJoinRepeatNs = 200'000'000;  // until the owner has mat
 // memory: the owner waited for ever for an ack the participant had sent). Both sides ignore
 // what they already have.
 constexpr std::uint64_t kRepeatNs = 1'000'000'000;
-// A follower's clock owner unmatched this long mid-run is gone, not a discovery blip; it is
-// unmatched at once when it exits, within its 0.5 s participant lease when it is killed.
-constexpr std::uint64_t kOwnerGoneNs = 1'000'000'000;
+// A follower's clock owner unmatched this long mid-run is gone, not a lease that lapsed while a
+// loaded machine starved it; it is unmatched at once when it exits, within its 0.5 s
+// participant lease when it is killed.
+constexpr std::uint64_t kOwnerGoneNs = 3'000'000'000;
 
 std::uint64_t seconds_ns(double seconds) {
   return static_cast<std::uint64_t>(std::max<std::int64_t>(0, s_to_ns(seconds)));
