@@ -112,7 +112,7 @@ start: {{road: "1", lane: -1, s: 0.0, speed: {SPEED}}}
 rider: {os.path.join(CONFIG, "scenarios", "riders", "reactive.yaml")}
 hmi: true
 seed: 7
-end: {{time: {DURATION}}}
+end: {{time: {DURATION}, distance: {SPEED * DURATION * 1.2 + 500.0}}}  # the route that long
 """)
     return scenario
 
