@@ -24,25 +24,22 @@ show() { # NAME FILE: the file on the console
     cat "$2"
     echo "@@ end $1"
 }
-# until FILE has a line with TEXT, at most 60 s
-wait_for() {
+# until COMMAND... succeeds, at most 60 s (a program's start is slow under emulation); else
+# fail naming WHAT
+wait_until() {
+    what=$1
+    shift
     tries=0
-    while ! grep -q "$2" "$1"; do
+    while ! "$@"; do
         tries=$((tries + 1))
-        [ $tries -gt 600 ] && fail "no '$2' in $1 after 60 s"
+        [ $tries -gt 600 ] && fail "$what after 60 s"
         sleep 0.1
     done
 }
-# until the kernel lists N receivers on vcan0 in /proc/net/can/LIST (the sockets bound, their
-# filters set), at most 60 s: a program's start is slow under emulation
-wait_receivers() {
-    tries=0
-    while [ "$(grep -c ' vcan0 ' "/proc/net/can/$1")" -lt "$2" ]; do
-        tries=$((tries + 1))
-        [ $tries -gt 600 ] && fail "no $2 receivers in /proc/net/can/$1 after 60 s"
-        sleep 0.1
-    done
-}
+has_line() { grep -q "$2" "$1"; }
+# the kernel lists N receivers on vcan0 in /proc/net/can/LIST: the sockets bound, filters set
+has_receivers() { [ "$(grep -c ' vcan0 ' "/proc/net/can/$1")" -ge "$2" ]; }
+wait_receivers() { wait_until "no $2 receivers in /proc/net/can/$1" has_receivers "$1" "$2"; }
 
 for module in can can-raw can-dev vcan; do
     insmod "/modules/$module.ko" || fail "insmod $module"
@@ -83,7 +80,7 @@ wait_receivers rcvlist_err 1    # and its error frames
 show rcvlist_sff /proc/net/can/rcvlist_sff
 # The gateway reads its socket once its node is up: what arrives before waits in the kernel's
 # queue, which a start slowed by emulation overflows (counted, but not what is tested here).
-wait_for /tmp/health '"component_name":"gateway"'
+wait_until "no gateway health in /tmp/health" has_line /tmp/health '"component_name":"gateway"'
 # The log again until aras-topic has its samples: the nodes' discovery is slow under emulation.
 plays=0
 while kill -0 $imu 2>/dev/null; do
