@@ -4,7 +4,7 @@
   warning with fusion in the loop comes within 5 m of where it comes on the truth, and the
   states fusion published on the way match the truth. The CAN frames are in the lockstep marks:
   the fused ride again with a CPU hog gives the same warnings bit for bit;
-- simulated clock (the simulator at twice real time), IMU frames gone for 2 s: fusion says UNAVAILABLE (IMU
+- lockstep, IMU frames gone for 2 s: fusion says UNAVAILABLE (IMU
   lost) and publishes no state, then recovers once they return;
 - wall clock: the state at the IMU's rate, valid, and how long after its IMU sample it went out.
 
@@ -176,15 +176,15 @@ def scenario_without_imu(workdir):
 
 
 def test_lost_imu(workdir):
-    sim_clock = {"ARAS_CLOCK": "sim"}
+    lockstep = {"ARAS_CLOCK": "lockstep"}
     health = echo("aras/health", {})
     states = echo("aras/state/vehicle", {})
-    nodes = [Process(GATEWAY_ARGS, env=sim_clock), Process([FUSION], env=sim_clock)]
+    nodes = [Process(GATEWAY_ARGS, env=lockstep), Process([FUSION], env=lockstep)]
     try:
-        # Twice real time: the simulated clock is judged against the wall's pace, and a loaded
-        # machine must keep up with it for the inputs to be fresh.
-        sim = Process([RIDESIM, "--scenario", scenario_without_imu(workdir), "--clock", "fast",
-                       "--real-time-factor", "2", "--can", CAN, "--duration", "11"],
+        # Lockstep: the inputs' ages are judged on the simulated clock alone, so a loaded machine
+        # cannot make a fresh input look stale.
+        sim = Process([RIDESIM, "--scenario", scenario_without_imu(workdir), "--clock", "lockstep",
+                       "--participants", "gateway,fusion", "--can", CAN, "--duration", "11"],
                       name="aras-ridesim")
         code = sim.proc.wait(120)
         check(code == 0, "exit %d: %s" % (code, " | ".join(sim.stderr_lines[-3:])))
@@ -211,7 +211,7 @@ def test_lost_imu(workdir):
           "after the IMU returns: %d states, valid %r" % (len(late), {s["valid"] for s in late}))
     lost = next(h for h in reports if "IMU lost" in h["reason"])
     back = next(h for h in reports if stamp(h) > stamp(lost) and "IMU lost" not in h["reason"])
-    print("lost IMU (simulated clock), its frames gone at 5.0 s and back at 7.0 s: \"%s\" at "
+    print("lost IMU (lockstep), its frames gone at 5.0 s and back at 7.0 s: \"%s\" at "
           "%.2f s, no state published, %s at %.2f s"
           % (lost["reason"], stamp(lost), back["state"], stamp(back)))
 
