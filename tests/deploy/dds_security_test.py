@@ -4,8 +4,12 @@
   certificate and its own permissive permissions) reads nothing of the chain's topics, and a
   gateway of that kind publishes sensors nobody takes: the curve warning goes UNAVAILABLE;
 - a participant with another component's identity (the curve warning's) may neither publish
-  aras/sensor/imu nor read aras/hmi/command: its endpoints are refused, the node says so and
-  exits non-zero;
+  aras/sensor/imu nor its own component's health: its endpoints are refused, the node says so
+  and exits non-zero;
+- the frontal collision warning's identity may not fake the curve warning's instance of
+  aras/warning: a writer owning that instance is refused, and what it writes from its own
+  instance's partition, or from the default one, the HMI refuses (counted in its health) and
+  never shows;
 - the chain's own gateway back, the curve warning is available again (within 60 s: a restarted
   participant's authentication handshake is retried with backoff; usually under 2 s, up to
   20 s seen here with a CPU hog beside the chain).
@@ -22,11 +26,13 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from aras_chain import CW, Chain  # noqa: E402
-from process_harness import Process, check, print_last_words, wait_for_json  # noqa: E402
+from process_harness import (Process, check, next_json, print_last_words,  # noqa: E402
+                             wait_for_json)
 
 SCRIPT, BUILD, CONFIG = sys.argv[1:4]
 CAN = "udp-multicast://239.74.163.34:43218"
 SILENT_FOR = 3.0  # [s] an unauthorised reader listens this long
+CURVE, FCW = "ARAS_FUNCTION_CURVE_WARNING", "ARAS_FUNCTION_FRONTAL_COLLISION_WARNING"
 
 
 def secured(process_args, security, identity=None, name=None):
@@ -68,6 +74,7 @@ def main():
                        os.path.join(CONFIG, "scenarios", "demo.yaml"), "--clock", "real",
                        "--can", CAN, "--duration", "40"], security, "ridesim", "ridesim")
         report = []
+        extra = []
         try:
             wait_for_json(echo, lambda c: cw_available(c), 15.0,
                           "the curve warning, end to end under DDS-Security")
@@ -107,10 +114,14 @@ def main():
                 report.append("%s gateway: curve warning unavailable for %.0f s" %
                               (label, SILENT_FOR))
 
-            # Each names the first of its endpoints the grant lacks.
-            for name, refused in [("gateway", ("aras/sensor/", "aras/hmi/command", "aras/can/")),
-                                  ("hmi", ("aras/hmi/command",))]:
-                borrowed = secured(chain.args(name), security, "cw", name + " as cw")
+            # Each names the first of its endpoints the grant lacks: a node's health is its
+            # component's instance, which only that component's identity may write.
+            probe = os.path.join(BUILD, "tests", "runtime", "bus_probe")
+            for name, args, refused in [
+                    ("gateway", chain.args("gateway"), ("aras/health",)),
+                    ("hmi", chain.args("hmi"), ("aras/health",)),
+                    ("imu publisher", [probe, "--component", "cw", "pub"], ("aras/sensor/imu",))]:
+                borrowed = secured(args, security, "cw", name + " as cw")
                 code = borrowed.wait(20)
                 reason = " | ".join(borrowed.stderr_lines[-2:])
                 topic = re.search(r"cannot create a (?:reader|writer) of (\S+):", reason)
@@ -124,11 +135,49 @@ def main():
             wait_for_json(echo, cw_available, 60.0, "the curve warning with the gateway back")
             report.append("own gateway back: curve warning available after %.2f s"
                           % (time.monotonic() - back))
+
+            owning = secured([probe, "--component", "fcw", "forge", "--function", CURVE, "--as",
+                              CURVE], security, "fcw", "fcw owning the curve warning's instance")
+            code = owning.wait(20)
+            check(code == 1 and "no writer of aras/warning" in " ".join(owning.stderr_lines),
+                  "a writer of the curve warning's instance as fcw: exit %s, %r"
+                  % (code, owning.stderr_lines[-2:]))
+            report.append("fcw owning %s: writer refused" % CURVE)
+            health = secured([chain.binary("topic"), "echo", "aras/health", "--json", "--count",
+                              "1000000"], security, "topic-tool", "health echo")
+            extra.append(health)
+
+            def hmi_drops(at_least, within, what):
+                return wait_for_json(health, lambda h: h["component_name"] == "hmi" and
+                                     h["drops"] >= at_least, within, what)[0]["drops"]
+            for owned in (FCW, ""):
+                label = "fcw writing %s from %s" % (CURVE, owned or "the default partition")
+                before = hmi_drops(0, 10.0, "the HMI's health")
+                echo.drain()
+                forger = secured([probe, "--component", "fcw", "forge", "--function", CURVE,
+                                  "--as", owned], security, "fcw", label)
+                try:
+                    # Its samples reached the HMI (authentication may take seconds) ...
+                    refused = hmi_drops(before + 10, 60.0, label + ": 10 samples refused") - before
+                    check(forger.proc.poll() is None, "%s: its writer runs" % label)
+                finally:
+                    forger.stop()
+                # ... and none was taken meanwhile.
+                until = time.monotonic() + 0.5
+                while True:
+                    shown, _ = next_json(echo, until)
+                    if shown is None:
+                        break
+                    # The forger's reason would be the HMI's (the curve warning itself may be
+                    # UNAVAILABLE a moment on a loaded machine: its own reason says why).
+                    check("forged" not in shown["reason"],
+                          "%s: the HMI took it: %r" % (label, shown))
+                report.append("%s: %d samples refused by the HMI, none shown" % (label, refused))
         except AssertionError:
             print_last_words([sim] + list(nodes.values()))
             raise
         finally:
-            for process in [sim] + list(nodes.values())[::-1] + [echo]:
+            for process in [sim] + list(nodes.values())[::-1] + [echo] + extra:
                 process.stop()
         print("; ".join(report))
     print("PASS")

@@ -1,6 +1,7 @@
 add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp clock_test.cpp
                                   node_loop_test.cpp serialized_test.cpp log_test.cpp
-                                  json_test.cpp fields_test.cpp sample_json_test.cpp)
+                                  json_test.cpp fields_test.cpp sample_json_test.cpp
+                                  instance_owners_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
@@ -72,6 +73,13 @@ add_test(NAME runtime.two_writers_of_one_instance_are_a_fault
                  $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-topic>)
 set_tests_properties(runtime.two_writers_of_one_instance_are_a_fault PROPERTIES TIMEOUT 90
                      ENVIRONMENT "ARAS_DOMAIN_ID=24")
+
+# A writer owns the instance of its partition: a rogue writing another's is refused by readers.
+add_test(NAME runtime.readers_take_an_instance_from_its_owner_only
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/instance_owner_test.py
+                 $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-topic>)
+set_tests_properties(runtime.readers_take_an_instance_from_its_owner_only PROPERTIES TIMEOUT 90
+                     ENVIRONMENT "ARAS_DOMAIN_ID=48")
 
 # The command lines (cli.hpp, run_node.hpp): unit tests of the parser's error style, and every
 # converted program's --help and one-line, exit-2 errors for a bad flag, a missing value and a

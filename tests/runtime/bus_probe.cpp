@@ -3,9 +3,16 @@
 //   bus_probe sub [--warnings] [--config FILE]  subscribes to aras/sensor/imu (or aras/warning)
 //                                               and prints one JSON line per freshness change
 //   bus_probe warn --function NAME              publishes NAME's instance of aras/warning, 10 Hz
+//   bus_probe forge --function NAME --as OWNED  a rogue writer: owns OWNED's instance (its DDS
+//                                               partition; "" the default one alone) and writes
+//                                               NAME's, UNAVAILABLE "forged", 10 Hz, past the
+//                                               runtime's guard; exits 1 if DDS refuses the writer
+// --component names the node (default probe_MODE[_NAME]), and so its health instance.
 // Both exit 2 with a one-line error on a bad configuration, before joining the bus.
 #include <cmath>
 #include <cstdio>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <string>
 
 #include "aras/msg/sensorPubSubTypes.h"
@@ -26,7 +33,32 @@ struct Arguments {
   std::string config_file;
   bool warnings = false;
   std::string function;  // an ArasFunction enumerator
+  std::string owned;     // forge: the instance its writer owns
+  std::string component;
 };
+
+namespace dds = eprosima::fastdds::dds;
+
+// A writer of aras/warning made with Fast DDS alone, owning `owned`'s partition.
+dds::DataWriter* rogue_writer(Node& node, const std::string& owned) {
+  dds::DomainParticipant* participant = node.participant();
+  dds::TypeSupport type(new aras::msg::WarningPubSubType());
+  aras::runtime::without_type_objects(type);
+  type.register_type(participant);
+  dds::Topic* topic = participant->create_topic(std::string(aras::bus::kWarning.name()),
+                                                type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
+  publisher_qos.partition().push_back("");
+  if (!owned.empty()) publisher_qos.partition().push_back(owned.c_str());
+  dds::Publisher* publisher = participant->create_publisher(publisher_qos);
+  dds::DataWriterQos qos;
+  if (topic == nullptr || publisher == nullptr ||
+      publisher->get_datawriter_qos_from_profile(std::string(aras::bus::kWarning.name()), qos) !=
+          ReturnCode_t::RETCODE_OK) {
+    return nullptr;
+  }
+  return publisher->create_datawriter(topic, qos);
+}
 
 int run(const Arguments& args) {
   const std::string& mode = args.mode;
@@ -34,13 +66,17 @@ int run(const Arguments& args) {
                                                      : ConfigNode::load_file(args.config_file);
   // One component per function: two warn probes are two writers of two instances.
   auto options = aras::runtime::load_node_options(
-      config, "probe_" + mode + (args.function.empty() ? "" : "_" + args.function));
+      config, !args.component.empty()
+                  ? args.component
+                  : "probe_" + mode + (args.function.empty() ? "" : "_" + args.function));
   config.finish();
   const double rate = args.rate;
 
   Node node(options);
   aras::msg::Warning warning;
-  if (mode == "warn") {
+  dds::DataWriter* rogue = nullptr;
+  std::uint64_t forged = 0;
+  if (mode == "warn" || mode == "forge") {
     bool known = false;
     for (int f = 0; f <= static_cast<int>(aras::msg::ARAS_FUNCTION_LANE_CHANGE_SUPPORT); ++f) {
       warning.function(static_cast<aras::msg::ArasFunction>(f));
@@ -48,8 +84,25 @@ int run(const Arguments& args) {
       if (known) break;
     }
     if (!known) throw aras::runtime::UserError("--function: no ArasFunction " + args.function);
-    auto& writer = node.advertise(aras::bus::kWarning);
-    node.every(0.1, [&] { writer.publish(warning); });
+    if (mode == "warn") {
+      auto& writer = node.advertise(aras::bus::kWarning, warning);
+      node.every(0.1, [&] { writer.publish(warning); });
+    } else {
+      rogue = rogue_writer(node, args.owned);
+      if (rogue == nullptr) {
+        std::fprintf(stderr, "bus_probe: no writer of aras/warning owning '%s'\n",
+                     args.owned.c_str());
+        return 1;
+      }
+      warning.level(aras::msg::WARNING_LEVEL_UNAVAILABLE);
+      warning.reason("forged");
+      warning.header().source(options.component);
+      node.every(0.1, [&] {
+        warning.header().stamp_ns(node.now_ns());
+        warning.header().sequence_number(++forged);
+        rogue->write(&warning);
+      });
+    }
   } else if (mode == "pub") {
     auto& imu = node.advertise(aras::bus::kImu);
     aras::msg::Imu sample;
@@ -93,16 +146,26 @@ int main(int argc, char** argv) {
   Arguments args;
   const auto app = aras::runtime::make_cli(
       "bus_probe",
-      "usage: bus_probe pub|sub|warn [--rate HZ] [--warnings] [--function NAME] [--config FILE]");
+      "usage: bus_probe pub|sub|warn|forge [--rate HZ] [--warnings] [--function NAME] [--as OWNED]"
+      " [--component NAME] [--config FILE]");
   app->add_option("--config", args.config_file, "a node: section (default: none)")
       ->type_name("FILE");
   CLI::App* pub = app->add_subcommand("pub", "publish aras/sensor/imu");
   pub->add_option("--rate", args.rate, "[Hz]")->type_name("HZ")->check(aras::runtime::positive());
   CLI::App* sub = app->add_subcommand("sub", "print the freshness changes of aras/sensor/imu");
   sub->add_flag("--warnings", args.warnings, "of aras/warning instead");
+  app->add_option("--component", args.component, "the node's component name")->type_name("NAME");
   CLI::App* warn = app->add_subcommand("warn", "publish an instance of aras/warning");
   warn->add_option("--function", args.function, "its ArasFunction enumerator")
       ->type_name("NAME")
+      ->required();
+  CLI::App* forge =
+      app->add_subcommand("forge", "write one instance of aras/warning, owning another");
+  forge->add_option("--function", args.function, "the instance written")
+      ->type_name("NAME")
+      ->required();
+  forge->add_option("--as", args.owned, "the instance owned (\"\": none)")
+      ->type_name("OWNED")
       ->required();
   return aras::runtime::run_cli(*app, argc, argv, [&] {
     args.mode = app->get_subcommands().front()->get_name();

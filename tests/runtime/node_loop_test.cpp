@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "aras/msg/warningPubSubTypes.h"
 #include "aras/runtime/node.hpp"
 
 namespace aras::runtime {
@@ -84,6 +85,18 @@ TEST(NodeLoop, AJobsExceptionEndsSpinOnTheLoopThread) {
     EXPECT_STREQ(e.what(), "solver exploded");
   }
   EXPECT_FALSE(node.job_running());
+}
+
+TEST(NodeLoop, AKeyedTopicsWriterOwnsOneInstanceAndSendsNoOther) {
+  Node node(test_options());
+  EXPECT_THROW(node.advertise(aras::bus::kWarning), NodeError);
+  aras::msg::Warning sample;
+  sample.function(aras::msg::ARAS_FUNCTION_CURVE_WARNING);
+  auto& writer = node.advertise(aras::bus::kWarning, sample);
+  EXPECT_TRUE(writer.publish(sample));
+  sample.function(aras::msg::ARAS_FUNCTION_SPEED_ALERT);
+  EXPECT_FALSE(writer.publish(sample)) << "readers would refuse it";
+  EXPECT_EQ(writer.last_sequence_number(), 1u);
 }
 
 }  // namespace

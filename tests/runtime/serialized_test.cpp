@@ -71,7 +71,7 @@ TEST(Serialized, ARecorderOfATypeItsNodeUsesTypedGetsItsSamplesSerializedAgain) 
   // The other way round a participant's one type per name cannot be typed.
   Node other(test_options("other"));
   other.subscribe_serialized(bus::kWarning.name(), nullptr);
-  EXPECT_THROW(other.advertise(bus::kWarning), NodeError);
+  EXPECT_THROW(other.advertise(bus::kWarning, aras::msg::Warning()), NodeError);
 }
 
 TEST(Serialized, RecordedSamplesAreReplayedExactlyAsRecorded) {

@@ -111,7 +111,8 @@ int run(const ConfigNode& config) {
 
   aras::runtime::Node node(node_options);
   auto& preview_writer = node.advertise(aras::bus::kPreview);
-  auto& warning_writer = node.advertise(aras::bus::kWarning);
+  auto& warning_writer = node.advertise(
+      aras::bus::kWarning, aras::warning::instance_key(aras::msg::ARAS_FUNCTION_CURVE_WARNING));
 
   aras::msg::VehicleState state;
   aras::msg::RoadAhead road;

@@ -62,7 +62,9 @@ int run(const aras::runtime::ConfigNode& config) {
   fcw::CollisionWarning warning_function(options);
 
   aras::runtime::Node node(node_options);
-  auto& writer = node.advertise(aras::bus::kWarning);
+  auto& writer =
+      node.advertise(aras::bus::kWarning,
+                     aras::warning::instance_key(msg::ARAS_FUNCTION_FRONTAL_COLLISION_WARNING));
   auto& radar = node.input(aras::bus::kRadar);
   auto& state = node.input(aras::bus::kVehicleState);
   // Optional: without it the lane is predicted from the yaw rate (health says so).

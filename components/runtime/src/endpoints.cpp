@@ -1,8 +1,10 @@
 #include "aras/runtime/endpoints.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "aras/runtime/bus.hpp"
+#include "aras/runtime/log.hpp"
 
 namespace aras::runtime {
 
@@ -91,6 +93,26 @@ void SubscriptionBase::accepted(const std::string& instance, const std::string& 
 void SubscriptionBase::received(const std::string& source, std::uint64_t sequence_number) {
   auto& last = received_[source];
   last = std::max(last, sequence_number);
+}
+
+bool SubscriptionBase::owned(const std::string& instance, const std::string& writer_id,
+                             const std::string& source) {
+  std::string why;
+  if (owners_->may_write(writer_id, instance, why)) return true;
+  ++refused_;
+  if (refused_writers_.insert(writer_id).second) {
+    log(LogLevel::kWarning, topic() + ": refused samples of instance " +
+                                (instance.empty() ? std::string("\"\"") : instance) + " from " +
+                                (source.empty() ? std::string("an unnamed source") : source) +
+                                ": " + why);
+  }
+  return false;
+}
+
+void PublisherBase::refuse_other_instance(const std::string& instance) {
+  if (std::exchange(refused_other_instance_, true)) return;
+  log(LogLevel::kError, topic_ + ": " + source_ + "'s writer owns instance " + owned_instance_ +
+                            ", not " + instance + ": sample not sent");
 }
 
 bool SubscriptionBase::has_all(const StepMarks& marks, std::string& waiting) const {

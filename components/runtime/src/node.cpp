@@ -7,7 +7,9 @@
 #include <csignal>
 #include <exception>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <utility>
@@ -75,6 +77,31 @@ void make_room_for_instances(dds::DataReaderQos& qos) {
   limits.max_samples = kMaxInstances * limits.max_samples_per_instance;
 }
 
+// Tells InstanceOwners which partitions each writer of a keyed topic publishes in.
+class WriterDiscovery final : public dds::DomainParticipantListener {
+ public:
+  explicit WriterDiscovery(InstanceOwners& owners) : owners_(owners) {}
+
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    const TopicInfo* topic = find_bus_topic(info.info.topicName().to_string());
+    if (topic == nullptr || topic->key.empty()) return;
+    std::string id(16, '\0');
+    const auto& guid = info.info.guid();
+    std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, id.begin());
+    std::copy(guid.entityId.value, guid.entityId.value + 4, id.begin() + 12);
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    if (info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER) {
+      owners_.announced(id, info.info.m_qos.m_partition.names());
+    } else {
+      owners_.gone(id, monotonic_ns());
+    }
+  }
+
+ private:
+  InstanceOwners& owners_;
+};
+
 }  // namespace
 
 Node::Node(NodeOptions options) : Node(std::move(options), std::nullopt) {}
@@ -90,29 +117,38 @@ Node::Node(NodeOptions options, const ClockOwnerOptions& owner)
 Node::Node(NodeOptions options, std::optional<ClockOwnerOptions> owner)
     : options_(std::move(options)),
       clock_(owner ? ClockMode::kOwner : options_.clock),
+      owners_(!options_.dds_security.empty()),
+      discovery_(std::make_unique<WriterDiscovery>(owners_)),
       owner_(std::move(owner)) {
   // Block the termination signals before Fast DDS starts its threads, so that they inherit the
   // mask and only signal_loop() sees SIGINT/SIGTERM.
   const sigset_t signals = termination_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  participant_ = create_participant(options_);
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) {
-    throw NodeError("cannot create DDS publisher/subscriber for " + options_.component);
+  participant_ = create_participant(options_, discovery_.get());
+  try {
+    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      throw NodeError("cannot create DDS publisher/subscriber for " + options_.component);
+    }
+
+    health_ = std::make_unique<HealthWriter>();
+    auto listener = std::make_unique<WriterListener>();
+    const std::string health_topic(bus::kHealth.name());
+    auto* writer = create_writer(health_topic, new aras::msg::HealthPubSubType(), listener.get(),
+                                 options_.component);
+    health_->publisher = std::make_unique<Publisher<aras::msg::HealthPubSubType>>(
+        writer, std::move(listener), options_.component, health_topic, clock_, options_.component);
+    health_->sample.component_name(options_.component);
+    health_->sample.clock(to_string(clock_.mode()));
+
+    if (clock_.simulated()) sim_ = std::make_unique<SimulatedTime>(*this);
+  } catch (...) {
+    // The participant's threads would call listeners about to be destroyed with this node.
+    release_participant();
+    throw;
   }
-
-  health_ = std::make_unique<HealthWriter>();
-  auto listener = std::make_unique<WriterListener>();
-  const std::string health_topic(bus::kHealth.name());
-  auto* writer = create_writer(health_topic, new aras::msg::HealthPubSubType(), listener.get());
-  health_->publisher = std::make_unique<Publisher<aras::msg::HealthPubSubType>>(
-      writer, std::move(listener), options_.component, health_topic, clock_);
-  health_->sample.component_name(options_.component);
-  health_->sample.clock(to_string(clock_.mode()));
-
-  if (clock_.simulated()) sim_ = std::make_unique<SimulatedTime>(*this);
   signal_thread_ = std::thread([this] { signal_loop(); });
 }
 
@@ -126,11 +162,15 @@ Node::~Node() {
     pthread_kill(signal_thread_.native_handle(), SIGTERM);
     signal_thread_.join();
   }
+  release_participant();
+}
+
+void Node::release_participant() {
   // Entities first: their listeners (subscriptions) must outlive them.
-  if (participant_ != nullptr) {
-    participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  participant_ = nullptr;
 }
 
 void Node::signal_loop() {
@@ -174,14 +214,27 @@ std::string Node::refused(const std::string& kind, const std::string& topic) con
 }
 
 dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataType* type,
-                                     dds::DataWriterListener* listener) {
+                                     dds::DataWriterListener* listener,
+                                     const std::string& instance) {
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
+  dds::Publisher* publisher = publisher_;
+  if (!instance.empty()) {
+    dds::Publisher*& own = instance_publishers_[instance];
+    if (own == nullptr) {
+      dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+      qos.partition().push_back("");  // readers that know no partitions still match
+      qos.partition().push_back(instance.c_str());
+      own = participant_->create_publisher(qos);
+      if (own == nullptr) throw NodeError("cannot create a DDS publisher in partition " + instance);
+    }
+    publisher = own;
+  }
   dds::DataWriterQos qos;
-  if (publisher_->get_datawriter_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
+  if (publisher->get_datawriter_qos_from_profile(topic, qos) != ReturnCode_t::RETCODE_OK) {
     throw NodeError(options_.dds_topic_profiles_file + ": no data_writer profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
-  dds::DataWriter* writer = publisher_->create_datawriter(dds_topic, qos, listener);
+  dds::DataWriter* writer = publisher->create_datawriter(dds_topic, qos, listener);
   if (writer == nullptr) throw NodeError(refused("writer", topic));
   return writer;
 }
@@ -199,6 +252,7 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));
   subscription->attach(reader);
+  if (keyed) subscription->check_owners(&owners_);
 }
 
 double Node::judged_deadline(const TopicInfo& topic) const {
@@ -388,7 +442,10 @@ void Node::publish_health(bool force) {
   auto& sample = health_->sample;
   sample.state(to_idl(report.state));
   sample.reason(report.reason);
-  sample.drops(drops_);
+  std::uint64_t drops = drops_;
+  for (const auto& subscription : subscriptions_) drops += subscription->refused();
+  for (const auto& mirror : mirrors_) drops += mirror.reader->refused();
+  sample.drops(drops);
   sample.realtime_ns(realtime_ns());
   sample.metrics().resize(metrics_.size());
   for (std::size_t i = 0; i < metrics_.size(); ++i) {

@@ -188,7 +188,10 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
       qos.properties().properties().emplace_back(name, value);
     }
   }
-  auto* participant = factory->create_participant(options.domain_id, qos, listener);
+  // Discovery callbacks only: a listener taking status events too would take data_on_readers
+  // from every reader's on_data_available.
+  auto* participant =
+      factory->create_participant(options.domain_id, qos, listener, dds::StatusMask::none());
   if (participant == nullptr) {
     throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
                     " with profile '" + options.participant_profile + "' of " +

@@ -103,10 +103,11 @@ Node::SimulatedTime::SimulatedTime(Node& node) {
   if (node.clock_.mode() == ClockMode::kLockstep) {
     const std::string ack_topic(bus::kClockAck.name());
     auto listener = std::make_unique<WriterListener>();
-    auto* writer =
-        node.create_writer(ack_topic, new aras::msg::ClockAckPubSubType(), listener.get());
+    auto* writer = node.create_writer(ack_topic, new aras::msg::ClockAckPubSubType(),
+                                      listener.get(), node.options_.component);
     ack_writer = std::make_unique<Publisher<aras::msg::ClockAckPubSubType>>(
-        writer, std::move(listener), node.options_.component, ack_topic, node.clock_);
+        writer, std::move(listener), node.options_.component, ack_topic, node.clock_,
+        node.options_.component);
     ack.participant(node.options_.component);
   }
 }

@@ -42,7 +42,8 @@ int run(const aras::runtime::ConfigNode& config) {
   sa::SpeedAlert alert(options);
 
   aras::runtime::Node node(node_options);
-  auto& writer = node.advertise(aras::bus::kWarning);
+  auto& writer = node.advertise(aras::bus::kWarning,
+                                aras::warning::instance_key(msg::ARAS_FUNCTION_SPEED_ALERT));
   auto& state = node.input(aras::bus::kVehicleState);
   auto& road = node.input(aras::bus::kRoadAhead);
   sa::Inputs inputs;

@@ -40,4 +40,10 @@ void to_idl(const FunctionWarning& warning, msg::ArasFunction function, msg::War
   out.reason(warning.reason);
 }
 
+msg::Warning instance_key(msg::ArasFunction function) {
+  msg::Warning key;
+  key.function(function);
+  return key;
+}
+
 }  // namespace aras::warning

@@ -27,6 +27,7 @@
 #include "aras/bus/instances.hpp"  // generated from idl/bus.yaml
 #include "aras/runtime/clock.hpp"
 #include "aras/runtime/health.hpp"
+#include "aras/runtime/instance_owners.hpp"
 #include "aras/runtime/lockstep.hpp"
 
 namespace aras::runtime {
@@ -56,13 +57,16 @@ class WriterListener : public eprosima::fastdds::dds::DataWriterListener {
 // The untyped half of a writer: what lockstep acknowledgements report of it.
 class PublisherBase {
  public:
+  // `owned_instance`: a keyed topic's writer writes that instance alone (instance_owners.hpp);
+  // empty: any (an unkeyed topic, the replayer's).
   PublisherBase(eprosima::fastdds::dds::DataWriter* writer,
                 std::unique_ptr<WriterListener> listener, std::string source, std::string topic,
-                const Clock& clock)
+                const Clock& clock, std::string owned_instance = {})
       : writer_(writer),
         listener_(std::move(listener)),
         source_(std::move(source)),
         topic_(std::move(topic)),
+        owned_instance_(std::move(owned_instance)),
         clock_(clock) {}
   virtual ~PublisherBase() = default;
 
@@ -80,6 +84,11 @@ class PublisherBase {
   template <class Sample>
   bool write(Sample& sample, std::uint64_t stamp_ns) {
     if (const std::string instance = bus::instance_of(sample); !instances_.count(instance)) {
+      // Readers would refuse it: its writer's partition names another instance.
+      if (!owned_instance_.empty() && instance != owned_instance_) {
+        refuse_other_instance(instance);
+        return false;
+      }
       instances_.insert(instance);
     }
     auto& header = sample.header();
@@ -89,10 +98,14 @@ class PublisherBase {
     return writer_->write(&sample);
   }
 
+  void refuse_other_instance(const std::string& instance);  // logs the first
+
   eprosima::fastdds::dds::DataWriter* writer_;
   std::unique_ptr<WriterListener> listener_;
   std::string source_;
   std::string topic_;
+  std::string owned_instance_;
+  bool refused_other_instance_ = false;
   const Clock& clock_;
   std::uint64_t sequence_number_ = 0;
   std::set<std::string> instances_;
@@ -164,10 +177,17 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   bool has_all(const StepMarks& marks, std::string& waiting) const;
 
   void attach(eprosima::fastdds::dds::DataReader* reader) { reader_ = reader; }
+  // Keyed topics: take a sample only from a writer that owns its instance (instance_owners.hpp).
+  void check_owners(const InstanceOwners* owners) { owners_ = owners; }
+  // Samples refused so far because their writer does not own their instance [-].
+  std::uint64_t refused() const { return refused_; }
 
  protected:
   virtual void take_samples() = 0;
   void received(const std::string& source, std::uint64_t sequence_number);
+  // Whether a sample of `instance` (from `source`, as its header says) by `writer_id` may be
+  // taken; a refusal is counted, and logged once per writer.
+  bool owned(const std::string& instance, const std::string& writer_id, const std::string& source);
   // A sample reaches the component: freshness, instance and writer bookkeeping.
   void accepted(const std::string& instance, const std::string& writer_id,
                 const std::string& source);
@@ -178,10 +198,13 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   InstanceTracker tracker_;
   std::uint64_t silent_after_ns_ = 0;  // the topic's deadline if keyed, else 0: not judged [ns]
   bool hold_;
+  const InstanceOwners* owners_ = nullptr;
 
  private:
   std::function<void()> wake_;
   std::map<std::string, std::uint64_t> received_;  // per source: highest sequence number taken
+  std::uint64_t refused_ = 0;
+  std::set<std::string> refused_writers_;  // logged once each
   std::atomic<bool> pending_{false};
   std::atomic<bool> data_{false};
   std::atomic<std::uint32_t> missed_{0};
@@ -238,12 +261,15 @@ class Subscription final : public SubscriptionBase {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const std::string id = writer_id(info);
+      if (owners_ != nullptr && !owned(bus::instance_of(sample_), id, sample_.header().source()))
+        continue;
       if (hold_) {
         received(sample_.header().source(), sample_.header().sequence_number());
-        held_.emplace_back(sample_, writer_id(info));
+        held_.emplace_back(sample_, id);
         continue;
       }
-      use(sample_, writer_id(info));
+      use(sample_, id);
     }
   }
 

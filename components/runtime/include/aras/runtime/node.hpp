@@ -18,6 +18,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -30,6 +31,7 @@
 #include "aras/runtime/config.hpp"
 #include "aras/runtime/endpoints.hpp"
 #include "aras/runtime/health.hpp"
+#include "aras/runtime/instance_owners.hpp"
 #include "aras/runtime/lockstep.hpp"
 #include "aras/runtime/participant.hpp"
 #include "aras/runtime/serialized.hpp"
@@ -61,20 +63,21 @@ class Node {
   // A writer of `topic` (aras::bus::kImu ...), with the QoS profile named after it. Beside it
   // the node reads its own topic, to notice another live writer of an instance it publishes
   // (reported as FAULT in aras/health).
+  // A keyed topic's writer owns one instance: see the overload below.
   template <class PubSubType>
   Publisher<PubSubType>& advertise(const Topic<PubSubType>& topic) {
-    const std::string name(topic.name());
-    auto listener = std::make_unique<WriterListener>();
-    auto* writer = create_writer(name, new PubSubType(), listener.get());
-    auto publisher = std::make_unique<Publisher<PubSubType>>(writer, std::move(listener),
-                                                             options_.component, name, clock_);
-    auto& ref = *publisher;
-    auto mirror = std::make_unique<Subscription<PubSubType>>(
-        name, clock_, 0.0, 0.0, liveness_window(*topic.info), false, [this] { wake(); }, nullptr);
-    create_reader(name, new PubSubType(), mirror.get());
-    mirrors_.push_back({publisher.get(), std::move(mirror)});
-    publishers_.push_back(std::move(publisher));
-    return ref;
+    if (!topic.info->key.empty()) {
+      throw NodeError(std::string(topic.name()) +
+                      " is keyed: its writer owns one instance, advertise(topic, key)");
+    }
+    return advertise_instance(topic, {});
+  }
+  // A writer of the one instance of keyed `topic` that `key`'s @key member names
+  // (instance_owners.hpp): readers take its samples of that instance only, and it sends no other.
+  template <class PubSubType>
+  Publisher<PubSubType>& advertise(const Topic<PubSubType>& topic,
+                                   const typename PubSubType::type& key) {
+    return advertise_instance(topic, bus::instance_of(key));
   }
 
   // Whether a stale input degrades the node: optional inputs (a gateway forwarding HMI commands
@@ -186,6 +189,23 @@ class Node {
     std::unique_ptr<SubscriptionBase> reader;
   };
 
+  template <class PubSubType>
+  Publisher<PubSubType>& advertise_instance(const Topic<PubSubType>& topic,
+                                            const std::string& instance) {
+    const std::string name(topic.name());
+    auto listener = std::make_unique<WriterListener>();
+    auto* writer = create_writer(name, new PubSubType(), listener.get(), instance);
+    auto publisher = std::make_unique<Publisher<PubSubType>>(
+        writer, std::move(listener), options_.component, name, clock_, instance);
+    auto& ref = *publisher;
+    auto mirror = std::make_unique<Subscription<PubSubType>>(
+        name, clock_, 0.0, 0.0, liveness_window(*topic.info), false, [this] { wake(); }, nullptr);
+    create_reader(name, new PubSubType(), mirror.get());
+    mirrors_.push_back({publisher.get(), std::move(mirror)});
+    publishers_.push_back(std::move(publisher));
+    return ref;
+  }
+
   // How recently a writer must have published an instance to count as live: 2.5 periods of the
   // topic, or its deadline if longer [s].
   static double liveness_window(const TopicInfo& topic);
@@ -196,14 +216,18 @@ class Node {
   // any instance, and silent instances are named on their own (silent_instances).
   double judged_deadline(const TopicInfo& topic) const;
 
+  // `instance`: the one a keyed topic's writer owns, its DDS partition; empty: the default
+  // partition alone.
   eprosima::fastdds::dds::DataWriter* create_writer(
       const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
-      eprosima::fastdds::dds::DataWriterListener* listener);
+      eprosima::fastdds::dds::DataWriterListener* listener, const std::string& instance = {});
   void create_reader(const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
                      SubscriptionBase* subscription);
   eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& topic,
                                                       eprosima::fastdds::dds::TopicDataType* type);
   void wake();
+  // Deletes the participant and its entities, before the listeners they call.
+  void release_participant();
   std::string refused(const std::string& kind, const std::string& topic) const;
   // Waits on the wall clock until woken, `until_ns` (monotonic) or stop.
   void wait_until(std::uint64_t until_ns);
@@ -231,8 +255,13 @@ class Node {
 
   NodeOptions options_;
   Clock clock_;
+  InstanceOwners owners_;
+  // Feeds owners_ from discovery; outlives the participant.
+  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> discovery_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  // Per owned instance: a publisher in its partition and the default one.
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> instance_publishers_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<std::unique_ptr<PublisherBase>> publishers_;
   std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;
