@@ -4,8 +4,8 @@
   certificate and its own permissive permissions) reads nothing of the chain's topics, and a
   gateway of that kind publishes sensors nobody takes: the curve warning goes UNAVAILABLE;
 - a participant with another component's identity (the curve warning's) may neither publish
-  aras/sensor/imu nor its own component's health: its endpoints are refused, the node says so
-  and exits non-zero;
+  aras/sensor/imu or its own component's health, nor read aras/hmi/command: its endpoints are
+  refused, the process says so and exits non-zero;
 - the frontal collision warning's identity may not fake the curve warning's instance of
   aras/warning: a writer owning that instance is refused, and what it writes from its own
   instance's partition, or from the default one, the HMI refuses (counted in its health) and
@@ -129,6 +129,11 @@ def main():
                       topic.group(1).startswith(refused),
                       "%s with the cw identity: exit %s, %r" % (name, code, reason))
                 report.append("%s as cw: exit %d, %s refused" % (name, code, topic.group(1)))
+            as_cw = {"ARAS_DDS_SECURITY": security, "ARAS_DDS_IDENTITY": "cw"}
+            read, code = heard(chain, "aras/hmi/command", as_cw, 1.0)
+            check(read == 0 and code != 0,
+                  "a reader of aras/hmi/command as cw: %d samples, exit %s" % (read, code))
+            report.append("aras/hmi/command read as cw: reader refused, exit %d" % code)
 
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()

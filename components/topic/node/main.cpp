@@ -251,7 +251,14 @@ class TopicReader {
       reader_ = subscriber_->create_datareader(topic_, qos, &listener_);
     }
     if (reader_ == nullptr) {
-      throw std::runtime_error("no usable data_reader profile '" + args.topic + "'");
+      const aras::runtime::NodeOptions options = participant_options(args);
+      throw std::runtime_error(
+          options.dds_security.empty()
+              ? "no usable data_reader profile '" + args.topic + "'"
+              : "cannot create a reader of " + args.topic + ": DDS-Security (" +
+                    options.dds_security + ") does not grant it to '" +
+                    (options.dds_identity.empty() ? options.component : options.dds_identity) +
+                    "', or its profile is unusable");
     }
   }
   ~TopicReader() {
