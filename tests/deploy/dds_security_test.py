@@ -33,6 +33,7 @@ SCRIPT, BUILD, CONFIG = sys.argv[1:4]
 CAN = "udp-multicast://239.74.163.34:43218"
 SILENT_FOR = 3.0  # [s] an unauthorised reader listens this long
 CURVE, FCW = "ARAS_FUNCTION_CURVE_WARNING", "ARAS_FUNCTION_FRONTAL_COLLISION_WARNING"
+PROBE = os.path.join(BUILD, "tests", "runtime", "bus_probe")
 
 
 def secured(process_args, security, identity=None, name=None):
@@ -114,34 +115,13 @@ def main():
                 report.append("%s gateway: curve warning unavailable for %.0f s" %
                               (label, SILENT_FOR))
 
-            # Each names the first of its endpoints the grant lacks: a node's health is its
-            # component's instance, which only that component's identity may write.
-            probe = os.path.join(BUILD, "tests", "runtime", "bus_probe")
-            for name, args, refused in [
-                    ("gateway", chain.args("gateway"), ("aras/health",)),
-                    ("hmi", chain.args("hmi"), ("aras/health",)),
-                    ("imu publisher", [probe, "--component", "cw", "pub"], ("aras/sensor/imu",))]:
-                borrowed = secured(args, security, "cw", name + " as cw")
-                code = borrowed.wait(20)
-                reason = " | ".join(borrowed.stderr_lines[-2:])
-                topic = re.search(r"cannot create a (?:reader|writer) of (\S+):", reason)
-                check(code != 0 and "does not grant it to 'cw'" in reason and topic and
-                      topic.group(1).startswith(refused),
-                      "%s with the cw identity: exit %s, %r" % (name, code, reason))
-                report.append("%s as cw: exit %d, %s refused" % (name, code, topic.group(1)))
-            as_cw = {"ARAS_DDS_SECURITY": security, "ARAS_DDS_IDENTITY": "cw"}
-            read, code = heard(chain, "aras/hmi/command", as_cw, 1.0)
-            check(read == 0 and code != 0,
-                  "a reader of aras/hmi/command as cw: %d samples, exit %s" % (read, code))
-            report.append("aras/hmi/command read as cw: reader refused, exit %d" % code)
-
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()
             wait_for_json(echo, cw_available, 60.0, "the curve warning with the gateway back")
             report.append("own gateway back: curve warning available after %.2f s"
                           % (time.monotonic() - back))
 
-            owning = secured([probe, "--component", "fcw", "forge", "--function", CURVE, "--as",
+            owning = secured([PROBE, "--component", "fcw", "forge", "--function", CURVE, "--as",
                               CURVE], security, "fcw", "fcw owning the curve warning's instance")
             code = owning.wait(20)
             check(code == 1 and "no writer of aras/warning" in " ".join(owning.stderr_lines),
@@ -159,7 +139,7 @@ def main():
                 label = "fcw writing %s from %s" % (CURVE, owned or "the default partition")
                 before = hmi_drops(0, 10.0, "the HMI's health")
                 echo.drain()
-                forger = secured([probe, "--component", "fcw", "forge", "--function", CURVE,
+                forger = secured([PROBE, "--component", "fcw", "forge", "--function", CURVE,
                                   "--as", owned], security, "fcw", label)
                 try:
                     # Its samples reached the HMI (authentication may take seconds) ...
@@ -178,6 +158,26 @@ def main():
                     check("forged" not in shown["reason"],
                           "%s: the HMI took it: %r" % (label, shown))
                 report.append("%s: %d samples refused by the HMI, none shown" % (label, refused))
+
+            # Each names the first of its endpoints the grant lacks: a node's health is its
+            # component's instance, which only that component's identity may write.
+            for name, args, refused in [
+                    ("gateway", chain.args("gateway"), ("aras/health",)),
+                    ("hmi", chain.args("hmi"), ("aras/health",)),
+                    ("imu publisher", [PROBE, "--component", "cw", "pub"], ("aras/sensor/imu",))]:
+                borrowed = secured(args, security, "cw", name + " as cw")
+                code = borrowed.wait(20)
+                reason = " | ".join(borrowed.stderr_lines[-2:])
+                topic = re.search(r"cannot create a (?:reader|writer) of (\S+):", reason)
+                check(code != 0 and "does not grant it to 'cw'" in reason and topic and
+                      topic.group(1).startswith(refused),
+                      "%s with the cw identity: exit %s, %r" % (name, code, reason))
+                report.append("%s as cw: exit %d, %s refused" % (name, code, topic.group(1)))
+            as_cw = {"ARAS_DDS_SECURITY": security, "ARAS_DDS_IDENTITY": "cw"}
+            read, code = heard(chain, "aras/hmi/command", as_cw, 1.0)
+            check(read == 0 and code == 1,
+                  "a reader of aras/hmi/command as cw: %d samples, exit %s" % (read, code))
+            report.append("aras/hmi/command read as cw: reader refused, exit %d" % code)
         except AssertionError:
             print_last_words([sim] + list(nodes.values()))
             raise

@@ -29,8 +29,9 @@ RESTART_DELAY = 0.5       # [s] RestartSec= of the units
 RECOVERY_WITHIN = 2.0     # [s]
 
 
-def decoded(recording, topic):
-    """Log times [s] of `topic`'s messages in `recording`, by Foxglove's reader."""
+def decoded(recording, topic, with_values=False):
+    """Log times [s] of `topic`'s messages in `recording`, by Foxglove's reader (with
+    `with_values`: (log time, decoded message) pairs)."""
     # Beside node_modules, where Node resolves its imports; a name of its own (other tests copy
     # the checker too).
     checker = os.path.join(os.path.dirname(NODE_MODULES), "faults_check.mjs")
@@ -38,7 +39,9 @@ def decoded(recording, topic):
     result = subprocess.run(["node", checker, recording, "--decode", topic], capture_output=True,
                             text=True, timeout=120)
     check(result.returncode == 0, "reading %s: %s" % (recording, result.stderr.strip()))
-    return [int(json.loads(line)["logTime"]) * 1e-9 for line in result.stdout.splitlines()]
+    messages = [json.loads(line) for line in result.stdout.splitlines()]
+    times = [int(m["logTime"]) * 1e-9 for m in messages]
+    return list(zip(times, [m["value"] for m in messages])) if with_values else times
 
 
 def gaps(times, longer_than):
@@ -111,10 +114,15 @@ def main():
         check(result.returncode == 0, "recovering the killed recorder's file: %s" % result.stderr)
         # The simulator's clock: the one stream no kill interrupts (its truth, written on the
         # simulated clock without a DDS deadline, does not match a wall-clock reader's).
-        ticks = decoded(recovered, "aras/clock")
+        # Received without a gap: every tick the simulator published, none missing. When each
+        # arrived is a timing (a loaded machine delays it), reported below, bound by nothing.
+        clock = decoded(recovered, "aras/clock", with_values=True)
+        ticks = [t for t, _ in clock]
         check(len(ticks) > 300, "the clock recorded: %d samples" % len(ticks))
-        tick_gaps = gaps(ticks, 0.1)
-        check(not tick_gaps, "the clock without a gap through the kills: %r" % tick_gaps)
+        numbers = [int(v["header"]["sequence_number"]) for _, v in clock]
+        missing = [(a, b) for a, b in zip(numbers, numbers[1:]) if b != a + 1]
+        check(not missing, "the clock without a gap through the kills: after tick a, tick b: %r"
+              % missing[:5])
         state_gaps = gaps(decoded(recovered, "aras/state/vehicle"), 0.1)
         stray = unexplained(state_gaps, [outages["gateway"], outages["fusion"]])
         check(not stray, "the vehicle state paused only while gateway or fusion were down: %s" %

@@ -26,8 +26,10 @@ namespace {
 constexpr std::int64_t kInputCheckPeriodNs = 20'000'000;  // start-up timeouts are timed by this
 
 // Lockstep readers and writers keep what a step produces until the step that consumes it: a
-// peer may publish several samples of one topic while this node is still busy.
-constexpr std::int32_t kLockstepHistoryDepth = 64;
+// peer may publish several samples of one topic while this node is still busy. The recorder's
+// readers keep as many, so that a loaded machine delays what it records but loses none of it
+// (with the profiles' keep-last-1 and a core busy it lost 28 clock ticks in a row).
+constexpr std::int32_t kDeepHistoryDepth = 64;
 
 aras::msg::HealthState to_idl(HealthState state) {
   switch (state) {
@@ -61,7 +63,7 @@ void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
   if (!lockstep) return;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = kLockstepHistoryDepth;
+  qos.history().depth = kDeepHistoryDepth;
 }
 
 // A keyed topic holds one instance per component or function. Fast DDS's default room, 10
@@ -240,7 +242,7 @@ dds::DataWriter* Node::create_writer(const std::string& topic, dds::TopicDataTyp
 }
 
 void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
-                         SubscriptionBase* subscription) {
+                         SubscriptionBase* subscription, bool every_sample) {
   const bool keyed = type->m_isGetKeyDefined;  // `type` may be gone once registered
   dds::Topic* dds_topic = find_or_create_topic(topic, type);
   dds::DataReaderQos qos;
@@ -248,6 +250,10 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
     throw NodeError(options_.dds_topic_profiles_file + ": no data_reader profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
+  if (every_sample) {
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = std::max(qos.history().depth, kDeepHistoryDepth);
+  }
   if (keyed) make_room_for_instances(qos);
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));

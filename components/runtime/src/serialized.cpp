@@ -196,7 +196,8 @@ SerializedSubscription& Node::subscribe_serialized(std::string_view topic,
       name, clock_, options_.startup_timeout, judged_deadline(info), liveness_window(info),
       clock_.simulated(), [this] { wake(); }, std::move(on_sample), typed ? &type : nullptr);
   auto& ref = *subscription;
-  create_reader(name, typed ? type.make() : new SerializedPubSubType(type), subscription.get());
+  create_reader(name, typed ? type.make() : new SerializedPubSubType(type), subscription.get(),
+                true);
   subscriptions_.push_back(std::move(subscription));
   required_.push_back(role == InputRole::kRequired);
   return ref;

@@ -251,6 +251,7 @@ class TopicReader {
       reader_ = subscriber_->create_datareader(topic_, qos, &listener_);
     }
     if (reader_ == nullptr) {
+      release();  // its threads would call listener_, gone with this object
       const aras::runtime::NodeOptions options = participant_options(args);
       throw std::runtime_error(
           options.dds_security.empty()
@@ -261,10 +262,7 @@ class TopicReader {
                     "', or its profile is unusable");
     }
   }
-  ~TopicReader() {
-    participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
+  ~TopicReader() { release(); }
 
   // Waits up to `wait_ns` for a sample; true with sample() filled when one arrived.
   bool next(std::uint64_t wait_ns) {
@@ -283,6 +281,13 @@ class TopicReader {
   const aras::runtime::SerializedSample& sample() const { return sample_; }
 
  private:
+  void release() {
+    if (participant_ == nullptr) return;
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+
   const aras::runtime::BusType& type_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Topic* topic_ = nullptr;

@@ -109,7 +109,8 @@ class Node {
   }
 
   // Untyped endpoints for the recorder and the replayer: a bus topic by name, samples as their
-  // serialized payload (see serialized.hpp). NodeError when `topic` is not on the bus.
+  // serialized payload (see serialized.hpp). NodeError when `topic` is not on the bus. The
+  // readers keep 64 samples (per instance) until taken: a late loop loses none of them.
   SerializedPublisher& advertise_serialized(std::string_view topic);
   SerializedSubscription& subscribe_serialized(std::string_view topic,
                                                SerializedSubscription::Callback on_sample,
@@ -221,8 +222,10 @@ class Node {
   eprosima::fastdds::dds::DataWriter* create_writer(
       const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
       eprosima::fastdds::dds::DataWriterListener* listener, const std::string& instance = {});
+  // `every_sample`: a deep history, so that a busy loop takes late what it would otherwise lose
+  // (the recorder's readers).
   void create_reader(const std::string& topic, eprosima::fastdds::dds::TopicDataType* type,
-                     SubscriptionBase* subscription);
+                     SubscriptionBase* subscription, bool every_sample = false);
   eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& topic,
                                                       eprosima::fastdds::dds::TopicDataType* type);
   void wake();
