@@ -78,7 +78,9 @@ def main():
                 echo.drain()  # a load blip shown before the kill is not its effect
                 killed, killed_unix = time.monotonic(), time.time()
                 running[name].signal(signal.SIGKILL)
-                running[name].wait(5)
+                code = running[name].wait(5)
+                check(code == -signal.SIGKILL, "%s was running until its kill: exit %d, %s" % (
+                    name, code, " | ".join(running[name].stderr_lines[-3:])))
                 if dependants:
                     shown, arrived = wait_for_json(
                         echo, lambda c: all(f in c["unavailable"] for f in dependants),

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -67,10 +66,7 @@ HealthWatch::HealthWatch() : dds_(std::make_unique<Dds>()) {
 }
 
 HealthWatch::~HealthWatch() {
-  if (dds_->participant != nullptr) {
-    dds_->participant->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(dds_->participant);
-  }
+  aras::runtime::delete_participant(dds_->participant);
   if (event_fd_ >= 0) close(event_fd_);
 }
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <csignal>
 #include <exception>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -88,10 +87,7 @@ class WriterDiscovery final : public dds::DomainParticipantListener {
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     const TopicInfo* topic = find_bus_topic(info.info.topicName().to_string());
     if (topic == nullptr || topic->key.empty()) return;
-    std::string id(16, '\0');
-    const auto& guid = info.info.guid();
-    std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, id.begin());
-    std::copy(guid.entityId.value, guid.entityId.value + 4, id.begin() + 12);
+    const std::string id = writer_id(info.info.guid());
     using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
     if (info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER) {
       owners_.announced(id, info.info.m_qos.m_partition.names());
@@ -148,7 +144,7 @@ Node::Node(NodeOptions options, std::optional<ClockOwnerOptions> owner)
     if (clock_.simulated()) sim_ = std::make_unique<SimulatedTime>(*this);
   } catch (...) {
     // The participant's threads would call listeners about to be destroyed with this node.
-    release_participant();
+    delete_participant(participant_);
     throw;
   }
   signal_thread_ = std::thread([this] { signal_loop(); });
@@ -164,15 +160,7 @@ Node::~Node() {
     pthread_kill(signal_thread_.native_handle(), SIGTERM);
     signal_thread_.join();
   }
-  release_participant();
-}
-
-void Node::release_participant() {
-  // Entities first: their listeners (subscriptions) must outlive them.
-  if (participant_ == nullptr) return;
-  participant_->delete_contained_entities();
-  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  participant_ = nullptr;
+  delete_participant(participant_);
 }
 
 void Node::signal_loop() {

@@ -200,4 +200,11 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   return participant;
 }
 
+void delete_participant(dds::DomainParticipant*& participant) {
+  if (participant == nullptr) return;
+  participant->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  participant = nullptr;
+}
+
 }  // namespace aras::runtime

@@ -8,7 +8,6 @@
 #include <csignal>
 #include <cstdio>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -173,8 +172,7 @@ int run_list(const Arguments& args) {
     nanosleep(&pause, nullptr);
   }
   const auto seen = listener.snapshot();
-  participant->set_listener(nullptr);
-  dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  aras::runtime::delete_participant(participant);
 
   auto counts = [&](const std::string& topic) {
     const auto found = seen.find(topic);
@@ -251,7 +249,8 @@ class TopicReader {
       reader_ = subscriber_->create_datareader(topic_, qos, &listener_);
     }
     if (reader_ == nullptr) {
-      release();  // its threads would call listener_, gone with this object
+      // Before listener_ goes with this half-built object: the participant's threads call it.
+      aras::runtime::delete_participant(participant_);
       const aras::runtime::NodeOptions options = participant_options(args);
       throw std::runtime_error(
           options.dds_security.empty()
@@ -262,7 +261,7 @@ class TopicReader {
                     "', or its profile is unusable");
     }
   }
-  ~TopicReader() { release(); }
+  ~TopicReader() { aras::runtime::delete_participant(participant_); }
 
   // Waits up to `wait_ns` for a sample; true with sample() filled when one arrived.
   bool next(std::uint64_t wait_ns) {
@@ -281,13 +280,6 @@ class TopicReader {
   const aras::runtime::SerializedSample& sample() const { return sample_; }
 
  private:
-  void release() {
-    if (participant_ == nullptr) return;
-    participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-    participant_ = nullptr;
-  }
-
   const aras::runtime::BusType& type_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Topic* topic_ = nullptr;

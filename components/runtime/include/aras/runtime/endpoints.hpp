@@ -8,6 +8,10 @@
 // in lockstep only those published before that step.
 #pragma once
 
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -213,13 +217,17 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   std::atomic<bool> writers_changed_{false};
 };
 
-// A writer's identity as a reader sees it: unique per writer on the domain.
-inline std::string writer_id(const eprosima::fastdds::dds::SampleInfo& info) {
+// A writer's identity, unique per writer on the domain: its GUID's 16 bytes, as discovery
+// announces it and as a reader's samples name it (their publication handle).
+inline std::string writer_id(const eprosima::fastrtps::rtps::GUID_t& guid) {
   std::string id(16, '\0');
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    id[i] = static_cast<char>(info.publication_handle.value[static_cast<unsigned>(i)]);
-  }
+  std::copy(guid.guidPrefix.value, guid.guidPrefix.value + 12, id.begin());
+  std::copy(guid.entityId.value, guid.entityId.value + 4, id.begin() + 12);
   return id;
+}
+
+inline std::string writer_id(const eprosima::fastdds::dds::SampleInfo& info) {
+  return writer_id(eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle));
 }
 
 // A reader of one bus topic and the handle a component keeps of its input: the newest sample,

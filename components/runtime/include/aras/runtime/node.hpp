@@ -229,8 +229,6 @@ class Node {
   eprosima::fastdds::dds::Topic* find_or_create_topic(const std::string& topic,
                                                       eprosima::fastdds::dds::TopicDataType* type);
   void wake();
-  // Deletes the participant and its entities, before the listeners they call.
-  void release_participant();
   std::string refused(const std::string& kind, const std::string& topic) const;
   // Waits on the wall clock until woken, `until_ns` (monotonic) or stop.
   void wait_until(std::uint64_t until_ns);

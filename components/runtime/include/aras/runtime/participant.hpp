@@ -62,6 +62,11 @@ eprosima::fastdds::dds::DomainParticipant* create_participant(
     const NodeOptions& options,
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
+// Deletes `participant`'s entities, then the participant, and sets it to null (null: nothing to
+// do). Entities first, and the participant before the listeners it was given: its threads call
+// them until it is gone. Every owner of a participant ends it so, a constructor that throws too.
+void delete_participant(eprosima::fastdds::dds::DomainParticipant*& participant);
+
 // Every type the runtime registers goes without its TypeObject and TypeInformation in discovery:
 // they crash other Fast DDS 2.9 participants that have not registered our types (see node.cpp).
 void without_type_objects(eprosima::fastdds::dds::TypeSupport& support);
