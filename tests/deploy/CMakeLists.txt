@@ -45,12 +45,13 @@ set_tests_properties(deploy.every_component_started_last_and_a_silent_can_bus PR
                      TIMEOUT 300 ENVIRONMENT "ARAS_DOMAIN_ID=43")
 
 # DDS-Security: the chain on its identities works; no identity, another CA's, or another
-# component's identity neither reads nor publishes what it is not granted.
+# component's identity neither reads nor publishes what it is not granted. Alone: beside other
+# tests, Fast DDS 2.9 sometimes never pairs the restarted gateway (README, DDS-Security).
 add_test(NAME deploy.dds_security_admits_only_what_each_identity_is_granted
          COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dds_security_test.py
                  ${CMAKE_SOURCE_DIR}/deploy/dds-security ${CMAKE_BINARY_DIR} ${ARAS_SOURCE_CONFIG_DIR})
 set_tests_properties(deploy.dds_security_admits_only_what_each_identity_is_granted PROPERTIES
-                     TIMEOUT 300 ENVIRONMENT "ARAS_DOMAIN_ID=44")
+                     TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "ARAS_DOMAIN_ID=44")
 
 # The soak, short: the demo's chain in lockstep for 120 simulated seconds on a long road of
 # S-bends, no process's RSS growing by more than 8 MB after the first 30 % of the run. The hour
