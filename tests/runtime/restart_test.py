@@ -1,10 +1,8 @@
 """A reader SIGKILLed and restarted half a second later, as systemd's Restart=on-failure with
-RestartSec=500ms does, hears its writer at once. Fast DDS would give the restarted participant
-the dead one's id and ports, and the writer's shared-memory sends to them would wait on the dead
-port's health check: every restart's first sample came 1.5-3.5 s after its start
-(participant_ids.hpp). Here a start is heard within 1 s (0.04-0.3 s measured); one restart in
-five may be slower, as one was once in a bare root's suite (1.66 s, not explained), but without
-the turn of ids none would be heard in time.
+RestartSec=500ms does, hears its writer at once, three times in a row. Fast DDS would give the
+restarted participant the dead one's id and ports, and the writer's shared-memory sends to them
+would wait on the dead port's health check: the first sample came 1.5-3.5 s after the start
+(participant_ids.hpp). Each start here is allowed 1 s; it takes 0.04-0.2 s.
 
 usage: restart_test.py ARAS_CLOCK ARAS_TOPIC
 """
@@ -17,8 +15,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
 
-RESTARTS = 5
-SLOW_ALLOWED = 1
+RESTARTS = 3
 RESTART_DELAY = 0.5  # [s]
 HEARD_WITHIN = 1.0   # [s]
 
@@ -41,9 +38,8 @@ def main(clock_tool, topic_tool):
             heard.append(first)
             time.sleep(RESTART_DELAY)
         print("first sample after each start: %s s" % ", ".join("%.2f" % t for t in heard))
-        slow = [t for t in heard[1:] if t > HEARD_WITHIN]
-        check(len(slow) <= SLOW_ALLOWED, "%d of %d restarts heard after more than %.1f s: %s"
-              % (len(slow), RESTARTS, HEARD_WITHIN, ", ".join("%.2f s" % t for t in slow)))
+        for run, first in enumerate(heard[1:], 1):
+            check(first <= HEARD_WITHIN, "restart %d: first sample after %.2f s" % (run, first))
     finally:
         clock.stop()
     print("PASS")
