@@ -35,7 +35,7 @@ target_compile_definitions(aras_config PRIVATE
 add_library(aras_runtime STATIC src/participant.cpp src/endpoints.cpp src/node.cpp
                                 src/simulated_time.cpp src/serialized.cpp src/sample_json.cpp
                                 src/shared_memory.cpp src/security.cpp src/instance_owners.cpp
-                                src/participant_ids.cpp src/run_node.cpp
+                                src/run_node.cpp
                                 ${instances_header} ${fields_header} ${types_source})
 target_link_libraries(aras_runtime PUBLIC aras_config aras_idl fastrtps PkgConfig::SYSTEMD
                                           Threads::Threads PRIVATE aras_warnings)

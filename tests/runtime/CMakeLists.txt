@@ -1,7 +1,7 @@
 add_executable(runtime_unit_tests config_test.cpp health_test.cpp qos_profiles_test.cpp clock_test.cpp
                                   node_loop_test.cpp serialized_test.cpp log_test.cpp
                                   json_test.cpp fields_test.cpp sample_json_test.cpp
-                                  instance_owners_test.cpp participant_ids_test.cpp)
+                                  instance_owners_test.cpp)
 target_link_libraries(runtime_unit_tests PRIVATE aras_runtime GTest::gtest_main)
 target_compile_definitions(runtime_unit_tests PRIVATE
   ARAS_PROFILES_FILE="${ARAS_SOURCE_CONFIG_DIR}/dds/aras_profiles.xml"
@@ -80,13 +80,6 @@ add_test(NAME runtime.readers_take_an_instance_from_its_owner_only
                  $<TARGET_FILE:bus_probe> $<TARGET_FILE:aras-topic>)
 set_tests_properties(runtime.readers_take_an_instance_from_its_owner_only PROPERTIES TIMEOUT 90
                      ENVIRONMENT "ARAS_DOMAIN_ID=48")
-
-# A reader killed and restarted as systemd would hears its writer at once (participant_ids.hpp).
-add_test(NAME runtime.a_restarted_reader_is_heard_at_once
-         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py
-                 $<TARGET_FILE:aras-clock> $<TARGET_FILE:aras-topic>)
-set_tests_properties(runtime.a_restarted_reader_is_heard_at_once PROPERTIES TIMEOUT 90
-                     ENVIRONMENT "ARAS_DOMAIN_ID=50")
 
 # The command lines (cli.hpp, run_node.hpp): unit tests of the parser's error style, and every
 # converted program's --help and one-line, exit-2 errors for a bad flag, a missing value and a

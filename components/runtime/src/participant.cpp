@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
@@ -15,7 +14,6 @@
 #include "aras/runtime/files.hpp"
 #include "aras/runtime/log.hpp"
 #include "aras/runtime/numbers.hpp"
-#include "aras/runtime/participant_ids.hpp"
 #include "aras/runtime/paths.hpp"
 #include "aras/runtime/security.hpp"
 #include "aras/runtime/shared_memory.hpp"
@@ -57,29 +55,6 @@ void route_fast_dds_log() {
     Log::RegisterConsumer(std::make_unique<FastDdsLog>());
     Log::SetVerbosity(log_enabled(LogLevel::kDebug) ? Log::Kind::Info : Log::Kind::Warning);
   });
-}
-
-// The participant id to take in turn (participant_ids.hpp), or nullopt to let Fast DDS choose:
-// when the profile fixes one, or has no transports of its own to tell how many ids unicast
-// discovery reaches (maxInitialPeersRange).
-std::optional<std::uint32_t> participant_id_in_turn(std::uint32_t domain,
-                                                    const dds::DomainParticipantQos& qos) {
-  if (qos.wire_protocol().participant_id >= 0) return std::nullopt;
-  std::uint32_t ids = 0;
-  for (const auto& transport : qos.transport().user_transports) {
-    ids = std::max(ids, transport->maxInitialPeersRange);
-  }
-  if (ids == 0) return std::nullopt;
-  const auto& ports = qos.wire_protocol().port;
-  std::string why;
-  const auto id = take_participant_id(
-      "/dev/shm/aras_participant_turn_domain" + std::to_string(domain), ids,
-      [&](std::uint32_t candidate) {
-        return udp_port_in_use(ports.getUnicastPort(domain, candidate));
-      },
-      why);
-  if (!id) log(LogLevel::kWarning, "DDS participant id: " + why + "; Fast DDS chooses one");
-  return id;
 }
 
 }  // namespace
@@ -215,20 +190,8 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   }
   // Discovery callbacks only: a listener taking status events too would take data_on_readers
   // from every reader's on_data_available.
-  const auto create = [&] {
-    return factory->create_participant(options.domain_id, qos, listener, dds::StatusMask::none());
-  };
-  dds::DomainParticipant* participant = nullptr;
-  if (const std::optional<std::uint32_t> id = participant_id_in_turn(options.domain_id, qos)) {
-    qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
-    participant = create();
-    if (participant == nullptr) {  // its ports taken meanwhile, by a participant not ours
-      log(LogLevel::kWarning,
-          "DDS participant id " + std::to_string(*id) + " refused; Fast DDS chooses one");
-      qos.wire_protocol().participant_id = -1;
-    }
-  }
-  if (participant == nullptr) participant = create();
+  auto* participant =
+      factory->create_participant(options.domain_id, qos, listener, dds::StatusMask::none());
   if (participant == nullptr) {
     throw NodeError("cannot create DDS participant on domain " + std::to_string(options.domain_id) +
                     " with profile '" + options.participant_profile + "' of " +
