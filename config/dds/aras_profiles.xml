@@ -1,8 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  ARAS bus QoS, default profile: LOOPBACK ONLY. Shared memory between processes of one host plus
-  UDPv4 restricted to 127.0.0.1; discovery is unicast to 127.0.0.1 (no multicast), so no DDS
-  traffic leaves the host. Multi-ECU vehicle networks use config/dds/vehicle_participant.xml.
+  ARAS bus QoS, default profile: LOOPBACK ONLY. UDPv4 restricted to 127.0.0.1; discovery is
+  unicast to 127.0.0.1 (no multicast), so no DDS traffic leaves the host. Multi-ECU vehicle
+  networks use config/dds/vehicle_participant.xml.
+
+  No shared-memory transport, deliberately. Fast DDS 2.9 gives a restarted process the dead
+  one's participant id, and so its shared-memory port; the writers that stayed alive go on
+  pushing into the dead port until a health check of up to 1 s each finds nobody reads it. A
+  reader SIGKILLed and restarted 0.5 s later (systemd's RestartSec) heard its writer 1.5-3.5 s
+  after its start, beyond the 2 s the chain has to recover; over UDP 0.04-0.2 s. Loopback UDP
+  costs nothing measurable at the bus's rates
+  (the same hop: p50 0.48 ms either way, tests/deploy/dds_security_benchmark.py).
 
   This file holds the participant and its transports only. The topics' QoS (one data_writer and
   one data_reader profile per topic, named after it) are generated from idl/bus.yaml into
@@ -12,10 +20,6 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>aras_shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>aras_udp_loopback</transport_id>
         <type>UDPv4</type>
@@ -31,7 +35,6 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>aras_shm</transport_id>
           <transport_id>aras_udp_loopback</transport_id>
         </userTransports>
         <builtin>

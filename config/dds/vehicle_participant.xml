@@ -6,16 +6,13 @@
     ARAS_DDS_PARTICIPANT_PROFILE=aras_vehicle_participant
   EDIT BEFORE USE: the addresses below are RFC 5737 documentation placeholders. Put this ECU's
   address in the whitelist and the unicast locator, and every ARAS ECU in initialPeersList.
-  Discovery stays unicast (no multicast on the vehicle network); processes on the same ECU still
-  use shared memory.
+  Discovery stays unicast (no multicast on the vehicle network). Processes on the same ECU talk
+  over UDP too: with shared memory a restarted process is heard seconds late (aras_profiles.xml
+  says why).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>aras_vehicle_shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>aras_vehicle_udp</transport_id>
         <type>UDPv4</type>
@@ -30,7 +27,6 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>aras_vehicle_shm</transport_id>
           <transport_id>aras_vehicle_udp</transport_id>
         </userTransports>
         <builtin>

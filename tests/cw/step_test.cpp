@@ -97,7 +97,7 @@ TEST(PlanningStep, InvalidRoadIsOffTheMap) {
   RoadInput road = road_at(1000 * kMs);
   road.valid = false;
   const StepOutput out = function.step(1.0, state_at(1000 * kMs), road);
-  expect_unavailable(out, "aras/road/ahead: off the map");
+  expect_unavailable(out, "aras/road/ahead: invalid (off the map or no vehicle state)");
   EXPECT_FALSE(out.dropped) << "an invalid road ahead is not malformed";
 }
 

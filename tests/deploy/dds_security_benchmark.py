@@ -32,9 +32,16 @@ def percentile(values, fraction):
     return ordered[min(len(ordered) - 1, int(fraction * len(ordered)))]
 
 
+def publisher(build, env):
+    """The IMU at 100 Hz with the gateway's identity, and its health in the gateway's instance
+    (the only one the permissions grant that identity)."""
+    return Process([os.path.join(build, "tests/runtime/bus_probe"), "pub", "--rate", "100",
+                    "--component", "gateway"],
+                   env=dict(env, ARAS_DDS_IDENTITY="gateway") if env else {}, name="publisher")
+
+
 def latencies(build, env, seconds):
-    probe = Process([os.path.join(build, "tests/runtime/bus_probe"), "pub", "--rate", "100"],
-                    env=dict(env, ARAS_DDS_IDENTITY="gateway") if env else {}, name="publisher")
+    probe = publisher(build, env)
     echo = Process([os.path.join(build, "components/topic/aras-topic"), "echo", "aras/sensor/imu",
                     "--json", "--stamp", "--timeout", str(seconds + 5)],
                    env=dict(env, ARAS_DDS_IDENTITY="topic-tool") if env else {}, name="reader")
@@ -60,8 +67,7 @@ def latencies(build, env, seconds):
 
 def start_up(build, env):
     """[s] from start to READY=1 and to the first sample, of a reader joining a publisher."""
-    probe = Process([os.path.join(build, "tests/runtime/bus_probe"), "pub", "--rate", "100"],
-                    env=dict(env, ARAS_DDS_IDENTITY="gateway") if env else {}, name="publisher")
+    probe = publisher(build, env)
     ready, first = [], []
     try:
         time.sleep(1.0)
@@ -72,7 +78,8 @@ def start_up(build, env):
                 notify.bind(path)
                 notify.settimeout(20.0)
                 started = time.monotonic()
-                reader = Process([os.path.join(build, "tests/runtime/bus_probe"), "sub"],
+                reader = Process([os.path.join(build, "tests/runtime/bus_probe"), "sub",
+                                  "--component", "topic-tool"],
                                  env=dict(env, ARAS_DDS_IDENTITY="topic-tool",
                                           NOTIFY_SOCKET=path), name="joining reader")
                 try:

@@ -83,10 +83,7 @@ def remove_hosts():
 def host_profile(host, directory):
     """The shipped template for ECU `host`: its address in the whitelist, UDPv4 only."""
     text = open(os.path.join(CONFIG, "dds", "vehicle_participant.xml")).read()
-    text, shm = re.subn(r"\s*<transport_descriptor>\s*<transport_id>aras_vehicle_shm</transport_id>"
-                        r".*?</transport_descriptor>", "", text, flags=re.S)
-    text, used = re.subn(r"\s*<transport_id>aras_vehicle_shm</transport_id>", "", text)
-    check(shm == 1 and used == 1, "the template's shared-memory transport, once each")
+    check("<type>SHM</type>" not in text, "the template's transports are UDPv4 only")
     whitelist = re.search(r"<interfaceWhiteList>\s*<address>([\d.]+)</address>", text)
     check(whitelist and whitelist.group(1) == ADDRESS["a"], "the template's whitelist address")
     text = re.sub(r"(<interfaceWhiteList>\s*<address>)[\d.]+", r"\g<1>" + ADDRESS[host], text)

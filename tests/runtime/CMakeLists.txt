@@ -81,6 +81,13 @@ add_test(NAME runtime.readers_take_an_instance_from_its_owner_only
 set_tests_properties(runtime.readers_take_an_instance_from_its_owner_only PROPERTIES TIMEOUT 90
                      ENVIRONMENT "ARAS_DOMAIN_ID=48")
 
+# A restarted reader is heard at once (the profiles' transports, aras_profiles.xml).
+add_test(NAME runtime.a_restarted_reader_is_heard_at_once
+         COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py
+                 $<TARGET_FILE:aras-clock> $<TARGET_FILE:aras-topic>)
+set_tests_properties(runtime.a_restarted_reader_is_heard_at_once PROPERTIES TIMEOUT 90
+                     ENVIRONMENT "ARAS_DOMAIN_ID=50")
+
 # The command lines (cli.hpp, run_node.hpp): unit tests of the parser's error style, and every
 # converted program's --help and one-line, exit-2 errors for a bad flag, a missing value and a
 # stray word.

@@ -1,7 +1,6 @@
 // The shipped default profile file against the bus table: every topic has a writer and a reader
 // profile of its QoS class, and the participant can only talk over loopback.
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <gtest/gtest.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -97,22 +96,12 @@ TEST_F(QosProfiles, DefaultParticipantIsLoopbackOnly) {
                 "aras_participant", qos),
             ReturnCode_t::RETCODE_OK);
   EXPECT_FALSE(qos.transport().use_builtin_transports);
-  bool has_shm = false;
-  bool has_udp = false;
-  for (const auto& transport : qos.transport().user_transports) {
-    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
-            transport)) {
-      has_udp = true;
-      EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
-    } else if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(
-                   transport)) {
-      has_shm = true;
-    } else {
-      ADD_FAILURE() << "unexpected transport in the default profile";
-    }
-  }
-  EXPECT_TRUE(has_shm);
-  EXPECT_TRUE(has_udp);
+  // UDPv4 only: over shared memory a restarted node is heard seconds late (aras_profiles.xml).
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      qos.transport().user_transports.front());
+  ASSERT_TRUE(udp) << "the default profile's transport is not UDPv4";
+  EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
   const auto& builtin = qos.wire_protocol().builtin;
   EXPECT_TRUE(builtin.metatrafficMulticastLocatorList.empty());
   for (const auto& locator : builtin.metatrafficUnicastLocatorList) {

@@ -2,6 +2,8 @@
 Fast DDS segment and port files in /dev/shm each time (about 0.5 MB, never reclaimed); every
 node removes those of dead processes when it starts, so repeated kills do not fill /dev/shm.
 aras-shm-clean (each systemd unit's ExecStartPre=) removes them too, and leaves a live node's.
+The shipped profiles use UDP only; the nodes here run a participant profile with Fast DDS's
+shared-memory transport, as a site's own profile may.
 
 usage: shm_cleanup_test.py BUS_PROBE ARAS_SHM_CLEAN
 """
@@ -11,12 +13,42 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import Process, check  # noqa: E402
 
 SHM = "/dev/shm"
+SHARED_MEMORY_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor><transport_id>shm</transport_id><type>SHM</type></transport_descriptor>
+      <transport_descriptor>
+        <transport_id>udp</transport_id><type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="shared_memory_participant">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>shm</transport_id><transport_id>udp</transport_id>
+        </userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+"""
 
 
 def live_files():
@@ -117,4 +149,10 @@ def clean_beside(probe):
 
 if __name__ == "__main__":
     PROBE, SHM_CLEAN = sys.argv[1:3]
-    main()
+    with tempfile.TemporaryDirectory() as profiles:
+        path = os.path.join(profiles, "shared_memory.xml")
+        with open(path, "w") as f:
+            f.write(SHARED_MEMORY_PROFILE)
+        os.environ["ARAS_DDS_PARTICIPANT_PROFILES"] = path
+        os.environ["ARAS_DDS_PARTICIPANT_PROFILE"] = "shared_memory_participant"
+        main()

@@ -204,7 +204,8 @@ TEST(SpeedAlert, StaleOrInvalidInputsAreUnavailableNamingTheTopic) {
             "aras/state/vehicle: fusion reports an invalid state");
   in = over;
   in.road.valid = false;
-  EXPECT_EQ(alert.step(t, in).decision.reason, "aras/road/ahead: off the map");
+  EXPECT_EQ(alert.step(t, in).decision.reason,
+            "aras/road/ahead: invalid (off the map or no vehicle state)");
   // Back to fresh inputs: judged again from NONE, one level per step.
   EXPECT_EQ(alert.step(t + 0.1, over).decision.level, L::kCautionary);
 }

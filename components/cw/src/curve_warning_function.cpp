@@ -17,7 +17,7 @@ std::string unusable(const StateInput& state, const RoadInput& road, bool& dropp
   if (!state.freshness.fresh) return "aras/state/vehicle: " + state.freshness.reason;
   if (!road.freshness.fresh) return "aras/road/ahead: " + road.freshness.reason;
   if (!state.valid) return "aras/state/vehicle: fusion reports an invalid state";
-  if (!road.valid) return "aras/road/ahead: off the map";
+  if (!road.valid) return "aras/road/ahead: invalid (off the map or no vehicle state)";
   const RoadAhead& ahead = road.ahead;
   const std::size_t samples = ahead.kappa.size();
   if (samples < 2 || ahead.b_left.size() != samples || ahead.b_right.size() != samples ||

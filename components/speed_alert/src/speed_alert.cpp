@@ -51,7 +51,7 @@ std::string unusable(const Inputs& in, bool& dropped) {
   if (!usable(in.state.status)) return "aras/state/vehicle: " + in.state.status.reason;
   if (!usable(in.road.status)) return "aras/road/ahead: " + in.road.status.reason;
   if (!in.state.valid) return "aras/state/vehicle: fusion reports an invalid state";
-  if (!in.road.valid) return "aras/road/ahead: off the map";
+  if (!in.road.valid) return "aras/road/ahead: invalid (off the map or no vehicle state)";
   const auto& limits = in.road.speed_limit;
   const bool malformed =
       std::any_of(limits.begin(), limits.end(), [](double limit) { return !(limit >= 0.0); });
