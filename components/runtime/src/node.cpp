@@ -196,9 +196,8 @@ dds::Topic* Node::find_or_create_topic(const std::string& topic, dds::TopicDataT
 std::string Node::refused(const std::string& kind, const std::string& topic) const {
   if (!options_.dds_security.empty()) {
     return "cannot create a " + kind + " of " + topic + ": DDS-Security (" + options_.dds_security +
-           ") does not grant it to '" +
-           (options_.dds_identity.empty() ? options_.component : options_.dds_identity) +
-           "', or its profile in " + options_.dds_topic_profiles_file + " is unusable";
+           ") does not grant it to '" + security_identity(options_) + "', or its profile in " +
+           options_.dds_topic_profiles_file + " is unusable";
   }
   return options_.dds_topic_profiles_file + ": no usable data_" + kind + " profile '" + topic + "'";
 }

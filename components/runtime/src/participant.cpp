@@ -61,6 +61,10 @@ void route_fast_dds_log() {
 
 std::string default_dds_profiles_file() { return config_dir() + "/dds/aras_profiles.xml"; }
 
+std::string security_identity(const NodeOptions& options) {
+  return options.dds_identity.empty() ? options.component : options.dds_identity;
+}
+
 std::string default_dds_topic_profiles_file() {
   return generated_config_dir() + "/dds/aras_topics.xml";
 }
@@ -181,10 +185,8 @@ dds::DomainParticipant* create_participant(const NodeOptions& options,
   }
   qos.name("aras/" + options.component);
   if (!options.dds_security.empty()) {
-    const std::string identity =
-        options.dds_identity.empty() ? options.component : options.dds_identity;
-    for (auto& [name, value] :
-         security_properties(security_files(options.dds_security, identity, "ARAS_DDS_SECURITY"))) {
+    for (auto& [name, value] : security_properties(security_files(
+             options.dds_security, security_identity(options), "ARAS_DDS_SECURITY"))) {
       qos.properties().properties().emplace_back(name, value);
     }
   }

@@ -257,8 +257,7 @@ class TopicReader {
               ? "no usable data_reader profile '" + args.topic + "'"
               : "cannot create a reader of " + args.topic + ": DDS-Security (" +
                     options.dds_security + ") does not grant it to '" +
-                    (options.dds_identity.empty() ? options.component : options.dds_identity) +
-                    "', or its profile is unusable");
+                    aras::runtime::security_identity(options) + "', or its profile is unusable");
     }
   }
   ~TopicReader() { aras::runtime::delete_participant(participant_); }

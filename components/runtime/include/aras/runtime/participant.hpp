@@ -51,6 +51,10 @@ struct NodeOptions {
 // units can pick them per process; ARAS_DDS_SECURITY and ARAS_DDS_IDENTITY turn DDS-Security on.
 NodeOptions load_node_options(const ConfigNode& config, const std::string& component);
 
+// The DDS-Security identity a participant with these options authenticates with: dds_identity,
+// else the component's name [-].
+std::string security_identity(const NodeOptions& options);
+
 // The profile files used when neither config nor environment names them: config/dds/ of the
 // installation, else of the source tree (participant) and build tree (topics) of this binary.
 std::string default_dds_profiles_file();
