@@ -19,9 +19,8 @@ constexpr double kGammaPhi = 1e-8;
 constexpr double kSwitchTheta = 1.1;  // switching condition exponents (s_theta, s_phi) [-]
 constexpr double kSwitchPhi = 2.3;
 constexpr std::size_t kFilterCapacity = 256;  // entries; a full filter starts afresh [-]
-constexpr double kMinStep = 1e-8;
-constexpr double kMaxForcedDeltaW = 1e4;  // the most a retried step is regularised [-] // a shorter
-                                          // step is no progress [-]
+constexpr double kMinStep = 1e-8;             // a shorter step is no progress [-]
+constexpr double kMaxForcedDeltaW = 1e4;      // the most a retried step is regularised [-]
 
 }  // namespace
 
