@@ -114,10 +114,13 @@ def main():
         result = subprocess.run([chain.binary("record"), "--recover", first, "--output",
                                  recovered], capture_output=True, text=True)
         check(result.returncode == 0, "recovering the killed recorder's file: %s" % result.stderr)
-        # The simulator's clock: the one stream no kill interrupts (its truth, written on the
-        # simulated clock without a DDS deadline, does not match a wall-clock reader's).
-        # Received without a gap: every tick the simulator published, none missing. When each
-        # arrived is a timing (a loaded machine delays it), reported below, bound by nothing.
+        # The simulator's clock and truth: the streams no kill interrupts. The truth, written on
+        # the simulated clock, still offers its DDS deadline, so the wall-clock recorder matches
+        # it. The clock is received without a gap: every tick the simulator published, none
+        # missing. When each arrived is a timing (a loaded machine delays it), reported below,
+        # bound by nothing.
+        truth = decoded(recovered, "aras/sim/truth")
+        check(len(truth) > 300, "the simulator's truth recorded: %d samples" % len(truth))
         clock = decoded(recovered, "aras/clock", with_values=True)
         ticks = [t for t, _ in clock]
         check(len(ticks) > 300, "the clock recorded: %d samples" % len(ticks))
@@ -131,9 +134,9 @@ def main():
               ", ".join(when(a, b, outages) for a, b in stray))
         state_gaps = [b - a for a, b in state_gaps]
         check(len(decoded(second, "aras/clock")) > 100, "the restarted recorder records")
-        print("recording: %d clock ticks, longest gap %.0f ms; vehicle state gaps %s s"
-              % (len(ticks), 1e3 * max(b - a for a, b in zip(ticks, ticks[1:])),
-                 ", ".join("%.2f" % g for g in state_gaps)))
+        print("recording: %d clock ticks, longest gap %.0f ms; %d truth samples; vehicle state "
+              "gaps %s s" % (len(ticks), 1e3 * max(b - a for a, b in zip(ticks, ticks[1:])),
+                             len(truth), ", ".join("%.2f" % g for g in state_gaps)))
     print("PASS")
 
 

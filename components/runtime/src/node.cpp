@@ -11,6 +11,7 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <type_traits>
 #include <utility>
 
 #include "aras/msg/healthPubSubTypes.h"
@@ -52,13 +53,18 @@ sigset_t termination_signals() {
   return set;
 }
 
-// Simulated time changes what the XML profiles say in code, the same for every topic: DDS
-// deadlines would fire on the wall clock (the node's monitors judge ages on its own clock
-// instead), and lockstep delivery must lose nothing, so it is reliable with room for a step.
+// Simulated time changes what the XML profiles say in code, the same for every topic: a
+// reader's DDS deadline would fire on the wall clock (the node's monitors judge ages on its own
+// clock instead), and lockstep delivery must lose nothing, so it is reliable with room for a
+// step. A writer keeps offering its profile's deadline: a reader on the wall clock (a recorder
+// beside a simulator paced in real time) requests it, and an offer without it is incompatible,
+// whereas an offer missed in simulated time is only counted.
 template <class Qos>
 void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
   if (!simulated) return;
-  qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  if constexpr (std::is_same_v<Qos, dds::DataReaderQos>) {
+    qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+  }
   if (!lockstep) return;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
