@@ -4,9 +4,9 @@ and with ARAS_DDS_SECURITY, its latency p50 / p99 / max (the sample's header sta
 receipt, both on this machine's clocks), and the start-up of a subscribing node joining that
 publisher: from its start to READY=1 (participant and endpoints made, certificates loaded) and
 to its first sample (discovery and, with security, the authentication handshake). Measured on
-this 2-core VM (Intel Xeon), 20 s of samples, 5 starts each:
-  plain         hop p50 0.31 ms, p99 0.63 ms; READY=1 after 30 ms, first sample after 34 ms
-  DDS-Security  hop p50 0.51 ms, p99 1.14 ms; READY=1 after 49 ms, first sample after 65 ms
+this 2-core VM (Intel Xeon), over the default profile's UDP, 10 s of samples, 5 starts each:
+  plain         hop p50 0.48 ms, p99 0.85 ms; READY=1 after 31 ms, first sample after 34 ms
+  DDS-Security  hop p50 0.61 ms, p99 1.11 ms; READY=1 after 37 ms, first sample after 53 ms
 A measurement, not a test:
   deploy/netns-run /usr/bin/python3 tests/deploy/dds_security_benchmark.py build [--seconds S]
 """
