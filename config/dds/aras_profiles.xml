@@ -8,9 +8,9 @@
   one's participant id, and so its shared-memory port; the writers that stayed alive go on
   pushing into the dead port until a health check of up to 1 s each finds nobody reads it. A
   reader SIGKILLed and restarted 0.5 s later (systemd's RestartSec) heard its writer 1.5-3.5 s
-  after its start, beyond the 2 s the chain has to recover; over UDP 0.04-0.2 s. Loopback UDP
-  costs nothing measurable at the bus's rates
-  (the same hop: p50 0.48 ms either way, tests/deploy/dds_security_benchmark.py).
+  after its start, most of the 2 s the chain has to recover or more; over UDP 0.04-0.22 s. At
+  the bus's rates loopback UDP costs nothing measurable: the same hop, in back-to-back runs of
+  tests/deploy/dds_security_benchmark.py, p50 0.46-0.48 ms with shared memory, 0.48 ms without.
 
   This file holds the participant and its transports only. The topics' QoS (one data_writer and
   one data_reader profile per topic, named after it) are generated from idl/bus.yaml into

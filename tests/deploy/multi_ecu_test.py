@@ -1,7 +1,6 @@
 """The chain across two ECUs: two network namespaces joined by a veth pair, the same binaries on
 each, DDS over UDPv4 on the veth only, with the shipped multi-ECU participant profile
-(config/dds/vehicle_participant.xml: its documentation addresses given to the veth ends, its
-shared-memory transport left out, as between two machines). ECU A runs the simulator, the gateway
+(config/dds/vehicle_participant.xml: its documentation addresses given to the veth ends). ECU A runs the simulator, the gateway
 and fusion; ECU B the digital road, the curve warning and the HMI. Cutting the link (ip link set
 down) makes the HMI show the curve warning UNAVAILABLE within 300 ms; restoring it brings the
 curve warning back within 2 s, after the participants had lost each other.

@@ -11,7 +11,7 @@ mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
 # The initramfs itself is writable: /tmp is not mounted over, since the programs may live there.
 mkdir -p /dev/shm /tmp
-mount -t tmpfs shm /dev/shm # Fast DDS's shared-memory transport
+mount -t tmpfs shm /dev/shm # where a node looks for dead processes' Fast DDS files
 . /guest.env
 
 fail() {

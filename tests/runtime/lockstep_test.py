@@ -137,8 +137,8 @@ def main(clock, rider, road_node, cw):
         code = owner.wait(60)
         check(code == 1, "aras-clock exit %d after cw was killed" % code)
         message = " | ".join(owner.stderr_lines)
-        # Fast DDS's shared-memory port the killed process held locked can stall another
-        # participant's delivery for a while (seen under load): it may be named beside cw.
+        # Under load another participant's ack may be late at the same moment (seen with the
+        # shared-memory transport, which the profiles no longer use): it may be named beside cw.
         silent = re.search(r"no ack of step \d+ \(t = [\d.]+ s\) from ([\w, ]+?) within", message)
         check(silent and "cw" in re.split(r", | and ", silent.group(1)),
               "the owner names the silent participant: %s" % message)

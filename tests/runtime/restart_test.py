@@ -3,8 +3,8 @@ RestartSec=500ms does, hears its writer at once. Fast DDS gives the restarted pa
 dead one's id and ports; over shared memory the writer went on pushing into the dead port until
 a health check of up to 1 s found nobody read it, and every restart's first sample came 1.5-3.5 s
 after its start. The profiles are therefore UDP only (aras_profiles.xml). Here a start is heard
-within 1 s (0.04-0.06 s measured); one restart in five may be slower on a loaded machine, but
-with the shared-memory transport none is heard in time.
+within 1 s (0.04-0.22 s measured, a core busy included); one restart in five may be slower on a
+loaded machine, but with the shared-memory transport none is heard in time.
 
 usage: restart_test.py ARAS_CLOCK ARAS_TOPIC
 """

@@ -59,7 +59,8 @@ HealthWatch::HealthWatch() : dds_(std::make_unique<Dds>()) {
       subscriber->get_datareader_qos_from_profile(name, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("health watch: cannot read " + name);
   }
-  // Components on simulated time offer no deadline; a reader asking for one would not match.
+  // No deadline: liveliness is judged from the samples' ages, and a reader requesting none
+  // matches every writer, whatever deadline it offers.
   qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
   dds_->reader = subscriber->create_datareader(topic, qos, dds_.get());
   if (dds_->reader == nullptr) throw std::runtime_error("health watch: no reader of " + name);

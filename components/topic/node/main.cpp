@@ -241,8 +241,8 @@ class TopicReader {
     if (topic_ == nullptr || subscriber_ == nullptr) {
       throw std::runtime_error("cannot create topic " + args.topic);
     }
-    // The topic's own profile, but no deadline: writers on simulated time offer none (their
-    // deadlines would fire on the wall clock), and a reader requesting one would not match them.
+    // The topic's own profile, but no deadline: a tool judges no freshness, and a reader
+    // requesting none matches every writer, whatever deadline it offers.
     dds::DataReaderQos qos;
     if (subscriber_->get_datareader_qos_from_profile(args.topic, qos) == ReturnCode_t::RETCODE_OK) {
       qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;

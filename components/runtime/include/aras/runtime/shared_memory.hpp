@@ -1,7 +1,8 @@
-// Fast DDS's shared-memory transport keeps its segments and ports as files in /dev/shm. A process
-// that dies without closing its participant (SIGKILL, a crash, the OOM killer) leaves them behind,
-// about 0.5 MB each time, and nothing reclaims them: a vehicle whose nodes restart under systemd
-// would fill its RAM-backed /dev/shm. Every such file has a lock file "<name>_el" its owner holds
+// Fast DDS's shared-memory transport (not in the shipped profiles, but a site's own may use it)
+// keeps its segments and ports as files in /dev/shm. A process that dies without closing its
+// participant (SIGKILL, a crash, the OOM killer) leaves them behind, about 0.5 MB each time, and
+// nothing reclaims them: a vehicle whose nodes restart under systemd would fill its RAM-backed
+// /dev/shm. Every such file has a lock file "<name>_el" its owner holds
 // (flock, exclusive) while it lives, so a lock that can be taken marks files of a dead process.
 #pragma once
 
