@@ -115,11 +115,18 @@ def main():
                 report.append("%s gateway: curve warning unavailable for %.0f s" %
                               (label, SILENT_FOR))
 
+            # Fast DDS 2.9 sometimes leaves a reader deaf to a restarted secured writer; 3 s
+            # after a participant authenticated, a node makes again each reader no writer
+            # matches (Node::repair_secure_pairings), so the chain is back within a few seconds
+            # either way.
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()
-            wait_for_json(echo, cw_available, 60.0, "the curve warning with the gateway back")
-            report.append("own gateway back: curve warning available after %.2f s"
-                          % (time.monotonic() - back))
+            wait_for_json(echo, cw_available, 15.0, "the curve warning with the gateway back")
+            remade = ["%s %s" % (name, line.split(": ")[2]) for name, node in nodes.items()
+                      for line in node.stderr_lines if "reader made again" in line]
+            report.append("own gateway back: curve warning available after %.2f s (readers made "
+                          "again over the run: %s)" % (time.monotonic() - back,
+                                                       ", ".join(remade) or "none"))
 
             owning = secured([PROBE, "--component", "fcw", "forge", "--function", CURVE, "--as",
                               CURVE], security, "fcw", "fcw owning the curve warning's instance")

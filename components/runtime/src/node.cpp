@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "aras/msg/healthPubSubTypes.h"
+#include "aras/runtime/log.hpp"
 #include "node_private.hpp"
 
 namespace aras::runtime {
@@ -84,10 +85,21 @@ void make_room_for_instances(dds::DataReaderQos& qos) {
   limits.max_samples = kMaxInstances * limits.max_samples_per_instance;
 }
 
-// Tells InstanceOwners which partitions each writer of a keyed topic publishes in.
+// Tells InstanceOwners which partitions each writer of a keyed topic publishes in, and the node
+// when a participant last authenticated (DDS-Security).
 class WriterDiscovery final : public dds::DomainParticipantListener {
  public:
-  explicit WriterDiscovery(InstanceOwners& owners) : owners_(owners) {}
+  WriterDiscovery(InstanceOwners& owners, std::atomic<std::uint64_t>& last_authorized_ns)
+      : owners_(owners), last_authorized_ns_(last_authorized_ns) {}
+
+  void onParticipantAuthentication(
+      dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status ==
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+      last_authorized_ns_.store(monotonic_ns());
+    }
+  }
 
   void on_publisher_discovery(dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
@@ -104,7 +116,12 @@ class WriterDiscovery final : public dds::DomainParticipantListener {
 
  private:
   InstanceOwners& owners_;
+  std::atomic<std::uint64_t>& last_authorized_ns_;
 };
+
+// How long after a participant authenticated a secured node makes again the readers no writer
+// matches (Node::repair_secure_pairings) [ns].
+constexpr std::uint64_t kRepairPairingsAfterNs = 3'000'000'000;
 
 }  // namespace
 
@@ -122,7 +139,7 @@ Node::Node(NodeOptions options, std::optional<ClockOwnerOptions> owner)
     : options_(std::move(options)),
       clock_(owner ? ClockMode::kOwner : options_.clock),
       owners_(!options_.dds_security.empty()),
-      discovery_(std::make_unique<WriterDiscovery>(owners_)),
+      discovery_(std::make_unique<WriterDiscovery>(owners_, last_authorized_ns_)),
       owner_(std::move(owner)) {
   // Block the termination signals before Fast DDS starts its threads, so that they inherit the
   // mask and only signal_loop() sees SIGINT/SIGTERM.
@@ -250,7 +267,7 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
   if (keyed) make_room_for_instances(qos);
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));
-  subscription->attach(reader);
+  subscription->attach(reader, dds_topic, qos);
   if (keyed) subscription->check_owners(&owners_);
 }
 
@@ -363,8 +380,34 @@ void Node::worker_loop() {
 }
 
 void Node::take_inputs() {
+  if (!options_.dds_security.empty()) repair_secure_pairings();
   for (auto& subscription : subscriptions_) subscription->process();
   for (auto& mirror : mirrors_) mirror.reader->process();
+}
+
+// Fast DDS 2.9 sometimes leaves a reader deaf to the writers of a participant that has just
+// authenticated, for good ("No key material yet": its crypto tokens lost, README.md,
+// "DDS-Security"). A reader made again has fresh tokens exchanged for it. So a while after a
+// participant authenticated, each reader no writer matches is made again, once per authentication:
+// one that has no writer to hear costs a reader's discovery, nothing more.
+void Node::repair_secure_pairings() {
+  const std::uint64_t authorized = last_authorized_ns_.load();
+  if (authorized == 0 || authorized == repaired_after_ns_ ||
+      monotonic_ns() < authorized + kRepairPairingsAfterNs)
+    return;
+  repaired_after_ns_ = authorized;
+  const auto make_again = [this](SubscriptionBase& input) {
+    if (input.matched_writers() > 0) return;
+    subscriber_->delete_datareader(input.reader());
+    auto* reader = subscriber_->create_datareader(input.dds_topic(), input.reader_qos(), &input);
+    if (reader == nullptr) throw NodeError(refused("reader", input.topic()));
+    input.attach(reader, input.dds_topic(), input.reader_qos());
+    log(LogLevel::kInfo, input.topic() +
+                             ": no writer matched since a participant authenticated: reader made "
+                             "again (DDS-Security pairing)");
+  };
+  for (auto& subscription : subscriptions_) make_again(*subscription);
+  for (auto& mirror : mirrors_) make_again(*mirror.reader);
 }
 
 void Node::assess_inputs() {

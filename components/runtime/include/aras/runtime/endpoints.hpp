@@ -20,6 +20,8 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
 #include <map>
 #include <memory>
@@ -180,7 +182,16 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   // Lockstep: every sample `marks` lists on this topic has arrived; else `waiting` names one.
   bool has_all(const StepMarks& marks, std::string& waiting) const;
 
-  void attach(eprosima::fastdds::dds::DataReader* reader) { reader_ = reader; }
+  // The reader, with the topic and QoS it was made with, so that the node can make it again.
+  void attach(eprosima::fastdds::dds::DataReader* reader, eprosima::fastdds::dds::Topic* topic,
+              const eprosima::fastdds::dds::DataReaderQos& qos) {
+    reader_ = reader;
+    dds_topic_ = topic;
+    qos_ = qos;
+  }
+  eprosima::fastdds::dds::DataReader* reader() const { return reader_; }
+  eprosima::fastdds::dds::Topic* dds_topic() const { return dds_topic_; }
+  const eprosima::fastdds::dds::DataReaderQos& reader_qos() const { return qos_; }
   // Keyed topics: take a sample only from a writer that owns its instance (instance_owners.hpp).
   void check_owners(const InstanceOwners* owners) { owners_ = owners; }
   // Samples refused so far because their writer does not own their instance [-].
@@ -197,6 +208,8 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
                 const std::string& source);
 
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::Topic* dds_topic_ = nullptr;
+  eprosima::fastdds::dds::DataReaderQos qos_;
   const Clock& clock_;
   InputMonitor monitor_;
   InstanceTracker tracker_;

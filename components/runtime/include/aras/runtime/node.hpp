@@ -233,6 +233,7 @@ class Node {
   // Waits on the wall clock until woken, `until_ns` (monotonic) or stop.
   void wait_until(std::uint64_t until_ns);
   void take_inputs();
+  void repair_secure_pairings();
   void run_posted();
   void worker_loop();
   void assess_inputs();
@@ -257,7 +258,11 @@ class Node {
   NodeOptions options_;
   Clock clock_;
   InstanceOwners owners_;
-  // Feeds owners_ from discovery; outlives the participant.
+  // When a participant last authenticated, and the authentication repair_secure_pairings() last
+  // answered [ns, monotonic; 0 none].
+  std::atomic<std::uint64_t> last_authorized_ns_{0};
+  std::uint64_t repaired_after_ns_ = 0;
+  // Feeds owners_ and last_authorized_ns_ from discovery; outlives the participant.
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> discovery_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
