@@ -57,13 +57,15 @@ sigset_t termination_signals() {
 // Simulated time changes what the XML profiles say in code, the same for every topic: a
 // reader's DDS deadline would fire on the wall clock (the node's monitors judge ages on its own
 // clock instead), and lockstep delivery must lose nothing, so it is reliable with room for a
-// step. A writer keeps offering its profile's deadline: a reader on the wall clock (a recorder
-// beside a simulator paced in real time) requests it, and an offer without it is incompatible,
-// whereas an offer missed in simulated time is only counted.
+// step. Outside lockstep a writer keeps offering its profile's deadline: a reader on the wall
+// clock (a recorder beside a simulator paced in real time) requests it, and an offer without it
+// is incompatible, whereas an offer missed in simulated time is only counted. In lockstep every
+// reader is on simulated time too, and a loaded run misses its deadlines all the time (two
+// lockstep chains beside a busy core failed with writers offering them, unexplained).
 template <class Qos>
 void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
   if (!simulated) return;
-  if constexpr (std::is_same_v<Qos, dds::DataReaderQos>) {
+  if (std::is_same_v<Qos, dds::DataReaderQos> || lockstep) {
     qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
   }
   if (!lockstep) return;
