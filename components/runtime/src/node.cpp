@@ -89,9 +89,9 @@ void make_room_for_instances(dds::DataReaderQos& qos) {
 
 // Tells InstanceOwners which partitions each writer of a keyed topic publishes in, and the node
 // when a participant last authenticated (DDS-Security).
-class WriterDiscovery final : public dds::DomainParticipantListener {
+class DiscoveryListener final : public dds::DomainParticipantListener {
  public:
-  WriterDiscovery(InstanceOwners& owners, std::atomic<std::uint64_t>& last_authorized_ns)
+  DiscoveryListener(InstanceOwners& owners, std::atomic<std::uint64_t>& last_authorized_ns)
       : owners_(owners), last_authorized_ns_(last_authorized_ns) {}
 
   void onParticipantAuthentication(
@@ -141,7 +141,7 @@ Node::Node(NodeOptions options, std::optional<ClockOwnerOptions> owner)
     : options_(std::move(options)),
       clock_(owner ? ClockMode::kOwner : options_.clock),
       owners_(!options_.dds_security.empty()),
-      discovery_(std::make_unique<WriterDiscovery>(owners_, last_authorized_ns_)),
+      discovery_(std::make_unique<DiscoveryListener>(owners_, last_authorized_ns_)),
       owner_(std::move(owner)) {
   // Block the termination signals before Fast DDS starts its threads, so that they inherit the
   // mask and only signal_loop() sees SIGINT/SIGTERM.
