@@ -23,7 +23,7 @@ bool KktBlockFactor::primal_first(const Matrix& a) {
   if (primal_.info() != Eigen::Success) return false;
   if (dual_ == 0) return true;
   primal_coupling_ = a.block(kPrimal, 0, dual_, kPrimal).transpose();
-  primal_.matrixL().solveInPlace(primal_coupling_);
+  solve_lower_columns(primal_.matrixLLT(), primal_coupling_);
   // Small products coefficient by coefficient (lazyProduct): Eigen's blocked product packs.
   schur_matrix_ = primal_coupling_.transpose().lazyProduct(primal_coupling_) -
                   a.block(kPrimal, kPrimal, dual_, dual_);
@@ -35,7 +35,7 @@ bool KktBlockFactor::dual_first(const Matrix& a) {
   dual_factor_.compute(-a.block(kPrimal, kPrimal, dual_, dual_));
   if (dual_factor_.info() != Eigen::Success) return false;
   dual_coupling_ = a.block(kPrimal, 0, dual_, kPrimal);
-  dual_factor_.matrixL().solveInPlace(dual_coupling_);
+  solve_lower_columns(dual_factor_.matrixLLT(), dual_coupling_);
   schur_primal_matrix_ =
       a.topLeftCorner<kPrimal, kPrimal>() + dual_coupling_.transpose().lazyProduct(dual_coupling_);
   schur_primal_.compute(schur_primal_matrix_);

@@ -16,6 +16,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "small_triangular.hpp"
 #include "symmetric_indefinite.hpp"
 
 namespace aras::cw::detail {
@@ -60,21 +61,14 @@ class KktBlockFactor {
       out.noalias() = a.lazyProduct(x.template topRows<kPrimal>());
       return;
     }
-    // Column by column, as in solve().
     const auto& factor = path_ == Path::kDualFirst ? schur_primal_ : primal_;
-    for (int c = 0; c < kRows; ++c) {
-      auto column = t.col(c);
-      factor.matrixL().solveInPlace(column);
-    }
+    solve_lower_columns(factor.matrixLLT(), t);
     out.noalias() = t.transpose().lazyProduct(t);
     if (path_ == Path::kDualFirst || dual_ == 0) return;  // (block^-1)_primal = Q^-1, or W^-1
     // W^-1 - W^-1 B^T S^-1 B W^-1:  a W^-1 a^T - Z^T Z with Z = M^-1 V^T L^-1 a^T.
     Eigen::Matrix<double, Eigen::Dynamic, kRows, Eigen::ColMajor, kMaxDual, kRows> z =
         primal_coupling_.transpose().lazyProduct(t);
-    for (int c = 0; c < kRows; ++c) {
-      auto column = z.col(c);
-      schur_.matrixL().solveInPlace(column);
-    }
+    solve_lower_columns(schur_.matrixLLT(), z);
     out.noalias() -= z.transpose().lazyProduct(z);
   }
 
@@ -95,21 +89,23 @@ class KktBlockFactor {
     if (path_ == Path::kPrimalFirst) {
       // W x + B^T y = f, B x - E y = g:  S y = B W^-1 f - g,  x = W^-1 (f - B^T y);
       // with W = L L^T and V = L^-1 B^T, S = E + V^T V.
-      primal_.matrixL().solveInPlace(f);
+      solve_lower(primal_.matrixLLT(), f);
       if (dual_ > 0) {
         g = primal_coupling_.transpose().lazyProduct(f) - g;
-        schur_.solveInPlace(g);
+        solve_lower(schur_.matrixLLT(), g);
+        solve_lower_transposed(schur_.matrixLLT(), g);
         f -= primal_coupling_.lazyProduct(g);
       }
-      primal_.matrixU().solveInPlace(f);
+      solve_lower_transposed(primal_.matrixLLT(), f);
       return;
     }
     // Q x = f + B^T E^-1 g,  y = E^-1 (B x - g); with E = M M^T and U = M^-1 B, Q = W + U^T U.
-    dual_factor_.matrixL().solveInPlace(g);  // M^-1 g
+    solve_lower(dual_factor_.matrixLLT(), g);  // M^-1 g
     f += dual_coupling_.transpose().lazyProduct(g);
-    schur_primal_.solveInPlace(f);
+    solve_lower(schur_primal_.matrixLLT(), f);
+    solve_lower_transposed(schur_primal_.matrixLLT(), f);
     g = dual_coupling_.lazyProduct(f) - g;
-    dual_factor_.matrixU().solveInPlace(g);
+    solve_lower_transposed(dual_factor_.matrixLLT(), g);
   }
   bool primal_first(const Matrix& a);
   bool dual_first(const Matrix& a);

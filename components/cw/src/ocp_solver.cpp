@@ -1,6 +1,8 @@
 #include "ocp_solver.hpp"
 
 #include <IpSolveStatistics.hpp>
+#include <algorithm>
+#include <cmath>
 
 namespace aras::cw::detail {
 
@@ -56,7 +58,8 @@ const char* failure_text(Ipopt::ApplicationReturnStatus status) {
 IpoptSolver::IpoptSolver(const Ipopt::SmartPtr<PreviewNlp>& nlp, const PlannerOptions& options)
     : nlp_(nlp), cold_(make_application(options, false)), warm_(make_application(options, true)) {}
 
-OcpSolve IpoptSolver::solve(bool warm_start, Deadline deadline) {
+OcpSolve IpoptSolver::solve(const SolveStart& start, Deadline deadline) {
+  const bool warm_start = start.warm;
   nlp_->reset_solution();
   nlp_->set_deadline(deadline);
   Ipopt::IpoptApplication& app = warm_start ? *warm_ : *cold_;
@@ -79,17 +82,34 @@ StructuredSolver::StructuredSolver(const NlpDimensions& dims, const StageParamet
                                    const PlannerOptions& options, bool real_time)
     : ipm_(dims, stage), data_(data), point_(point), options_(options), real_time_(real_time) {}
 
-OcpSolve StructuredSolver::solve(bool warm_start, Deadline deadline) {
+OcpSolve StructuredSolver::solve(const SolveStart& start, Deadline deadline) {
+  const bool warm_start = start.warm;
   const bool real_time = real_time_ && warm_start;
   IpmSettings settings;
   settings.tolerance = options_.tolerance;
   settings.max_iterations = real_time ? options_.rti_iterations : options_.max_iterations;
-  // As Ipopt's two applications: a small barrier from the shifted plan, a large one from a guess.
-  // Converging from the shifted plan, its point is kept further from the bounds than Ipopt's
-  // 1e-6: a rider off the last plan moves the optimum, and from 1e-6 the steps jam against the
-  // bounds (cw_planner_benchmark: the p99 of iterations down by a fifth to a third).
-  settings.mu_init = warm_start ? 1e-5 : 0.1;
-  settings.bound_push = !warm_start ? 1e-2 : real_time ? 1e-6 : 1e-3;
+  if (!warm_start) {
+    // As Ipopt's cold application: a large barrier from a guess.
+    settings.mu_init = 0.1;
+    settings.bound_push = 1e-2;
+  } else if (real_time) {
+    // The real-time iterations step from the shifted plan, as close to it as it lies.
+    settings.mu_init = 1e-5;
+    settings.bound_push = 1e-6;
+  } else {
+    // Converging from the shifted plan, the barrier it resumes with grows with how far the road
+    // moved under it. A plan a tenth of a node behind (100 Hz) is nearly the optimum: a small
+    // barrier, and a point further from its bounds than Ipopt's 1e-6, from which a rider off
+    // the last plan's steps jam against them. A plan a node behind (10 Hz) has its active set
+    // to move node by node along the horizon: from a small barrier the fraction to the boundary
+    // cuts its steps to a few percent at the path constraints, for up to 70 iterations; a
+    // larger barrier and push re-centre it first (cw_planner_benchmark, past adherence at
+    // 10 Hz: 70 to 26 iterations at worst), where at 100 Hz they would multiply the iterations
+    // by five. Between the two, both are interpolated geometrically.
+    const double far = std::clamp(start.shift, 0.0, 1.0);
+    settings.mu_init = 1e-5 * std::pow(1e-2 / 1e-5, far);
+    settings.bound_push = 1e-3 * std::pow(1e-1 / 1e-3, far);
+  }
   settings.deadline = deadline;
   const IpmReport report = ipm_.solve(data_, point_, settings);
   OcpSolve solve;

@@ -24,18 +24,27 @@ struct OcpSolve {
   const char* failure = "";  // why not converged [-]
 };
 
+// Where a solve starts from, in the shared point: a guess, or the previous plan shifted onto
+// the new road ahead.
+struct SolveStart {
+  bool warm = false;  // the shifted previous plan [-]
+  // How far the road ahead moved under that plan, in node spacings: the planning period over
+  // the nodes' spacing in time (0.1 at 100 Hz, 1 at 10 Hz on the shipped horizon) [-] >= 0
+  double shift = 0.0;
+};
+
 class OcpSolver {
  public:
   virtual ~OcpSolver() = default;
-  // From the shared point: the shifted previous plan (warm_start) or a guess, until `deadline`.
-  virtual OcpSolve solve(bool warm_start, Deadline deadline) = 0;
+  virtual OcpSolve solve(const SolveStart& start, Deadline deadline) = 0;
 };
 
 class IpoptSolver final : public OcpSolver {
  public:
   // `options` (tolerance, iteration cap) must outlive the solver.
   IpoptSolver(const Ipopt::SmartPtr<PreviewNlp>& nlp, const PlannerOptions& options);
-  OcpSolve solve(bool warm_start, Deadline deadline) override;
+  // Ipopt, the reference, resumes any warm start alike, whatever its shift.
+  OcpSolve solve(const SolveStart& start, Deadline deadline) override;
 
  private:
   Ipopt::SmartPtr<PreviewNlp> nlp_;
@@ -53,7 +62,7 @@ class StructuredSolver final : public OcpSolver {
   // plan; a cold one converges. `data`, `point` and `options` must outlive the solver.
   StructuredSolver(const NlpDimensions& dims, const StageParameters& stage, const NlpData& data,
                    NlpPoint& point, const PlannerOptions& options, bool real_time);
-  OcpSolve solve(bool warm_start, Deadline deadline) override;
+  OcpSolve solve(const SolveStart& start, Deadline deadline) override;
 
  private:
   StructuredIpm ipm_;

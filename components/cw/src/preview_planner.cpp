@@ -328,7 +328,10 @@ struct PreviewPlanner::Impl {
 
     if (unconverged_in_a_row >= options.restart_after) warm.valid = false;
     const bool warm_start = warm.valid;
+    detail::SolveStart from;
+    from.warm = warm_start;
     if (warm_start) {
+      from.shift = std::abs(road.s - warm.s0) / ds;
       shift(warm, road.s, ds, nlp->point());
       const auto measured = initial_state(state);
       const double* lo = nlp->data().lower.data();
@@ -351,7 +354,7 @@ struct PreviewPlanner::Impl {
     if (fast) {
       start = nlp->point();
       const bool real_time = options.solver == OcpSolverKind::kRti && warm_start;
-      solve = fast->solve(warm_start, deadline);
+      solve = fast->solve(from, deadline);
       solver = real_time ? "rti" : "fast";
       // A warm start it cannot make progress from (a curvature jump just ahead): its own cold
       // start next, in the time left, before Ipopt.
@@ -359,7 +362,7 @@ struct PreviewPlanner::Impl {
           std::chrono::steady_clock::now() < deadline) {
         const int warm_iterations = solve.iterations;
         cold_start(state, road, ds);
-        solve = fast->solve(false, deadline);
+        solve = fast->solve(detail::SolveStart{}, deadline);
         solve.iterations += warm_iterations;
         if (!solve.converged) nlp->point() = start;  // Ipopt's fallback starts warm
       }
@@ -368,12 +371,12 @@ struct PreviewPlanner::Impl {
           !(solve.usable && std::chrono::steady_clock::now() >= deadline)) {
         nlp->point() = start;
         const int fast_iterations = solve.iterations;
-        solve = ipopt->solve(warm_start, deadline);
+        solve = ipopt->solve(from, deadline);
         solve.iterations += fast_iterations;
         solver = real_time ? "rti, then ipopt" : "fast, then ipopt";
       }
     } else {
-      solve = ipopt->solve(warm_start, deadline);
+      solve = ipopt->solve(from, deadline);
     }
     result.iterations = solve.iterations;
     const bool converged = solve.converged;

@@ -507,7 +507,9 @@ IpmReport StructuredIpm::solve(const NlpData& data, NlpPoint& point, const IpmSe
     double dual = 0.0, primal = 0.0, complementarity = 0.0;
     residuals(data, 0.0, dual, primal, complementarity);
     report.kkt_error = std::max({dual / scale, primal, complementarity / scale});
-    if (report.kkt_error <= settings.tolerance) {
+    if (report.kkt_error <= settings.tolerance && dual <= settings.dual_tolerance &&
+        primal <= settings.violation_tolerance &&
+        complementarity <= settings.complementarity_tolerance) {
       report.outcome = IpmOutcome::kConverged;
       report.failure = "";
       store(data, point);
