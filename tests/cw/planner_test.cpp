@@ -287,27 +287,56 @@ SyntheticRoad benchmark_approach() {
   return road;
 }
 
+// Each cycle's warning level is Ipopt's, or differs from it only at a threshold crossing of
+// Ipopt's, for one cycle.
+void expect_levels_as_ipopts(const std::vector<WarningLevel>& levels,
+                             const std::vector<WarningLevel>& expected) {
+  ASSERT_EQ(levels.size(), expected.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (levels[k] == expected[k]) continue;
+    const bool at_crossing = (k > 0 && expected[k - 1] != expected[k]) ||
+                             (k + 1 < expected.size() && expected[k + 1] != expected[k]);
+    const bool one_cycle = (k > 0 && levels[k - 1] == expected[k - 1]) &&
+                           (k + 1 == levels.size() || levels[k + 1] == expected[k + 1]);
+    EXPECT_TRUE(at_crossing && one_cycle)
+        << "cycle " << k << ": " << to_string(levels[k]) << ", Ipopt's " << to_string(expected[k]);
+  }
+}
+
 // The structured interior point and Ipopt, each warm-started along an approach at 25 m/s to a
-// 50 m curve (the benchmark's, 300 m to 30 m before it): the same optimum, plan after plan.
+// 50 m curve at 10 Hz (the benchmark's, 300 m to 30 m before it): the same optimum, plan after
+// plan, and the same warnings.
 TEST(Solvers, FastReachesIpoptsOptimumAlongAnApproach) {
   AgainstIpopt solvers(OcpSolverKind::kFast);
   PreviewPlanner& reference = solvers.reference;
   PreviewPlanner& planner = solvers.planner;
+  const CwOptions& options = solvers.options;
+  CurveWarning reference_warning(options.warning, options.rider.ax_brake_max);
+  CurveWarning warning(options.warning, options.rider.ax_brake_max);
   const SyntheticRoad road = benchmark_approach();
   VehicleState state;
   state.speed = 25.0;
+  std::vector<WarningLevel> expected_levels, levels;
   int own = 0, plans = 0;
   for (double s = 0.0; s <= 270.0; s += 2.5, ++plans) {
-    const PreviewManoeuvre expected = reference.plan(state, road.ahead(s));
-    const PreviewManoeuvre& plan = planner.plan(state, road.ahead(s));
+    const double now = 0.1 * plans;
+    const RoadAhead ahead = road.ahead(s);
+    const PreviewManoeuvre expected = reference.plan(state, ahead);
+    const PreviewManoeuvre& plan = planner.plan(state, ahead);
     ASSERT_EQ(expected.status, PlanStatus::kOk) << s;
     ASSERT_EQ(plan.status, PlanStatus::kOk) << s;
     own += std::string(plan.solved_by) == "fast";
     EXPECT_NEAR(plan.cost, expected.cost, 0.01 * std::abs(expected.cost)) << "at s = " << s;
     for (std::size_t k = 0; k < plan.size(); ++k)
       ASSERT_NEAR(plan.u[k], expected.u[k], 0.1) << "speed at node " << k << ", s = " << s;
+    expected_levels.push_back(reference_warning.update(now, expected, 25.0, ahead).level);
+    levels.push_back(warning.update(now, plan, 25.0, ahead).level);
   }
   EXPECT_GE(own, plans - 1) << "the fast solver solved on its own";
+  EXPECT_NE(std::find(expected_levels.begin(), expected_levels.end(), WarningLevel::kImminent),
+            expected_levels.end())
+      << "the approach reaches IMMINENT";
+  expect_levels_as_ipopts(levels, expected_levels);
 }
 
 // The real-time iterations at 100 Hz (0.25 m at 25 m/s) on the same approach, the last 90 m
@@ -337,15 +366,7 @@ TEST(Solvers, RealTimeIterationsWarnAsIpoptDoesAtSensorRate) {
   EXPECT_GE(real_time, 355) << "plans by the real-time iterations themselves";
   EXPECT_NE(std::find(expected.begin(), expected.end(), WarningLevel::kImminent), expected.end())
       << "the approach reaches IMMINENT";
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    if (levels[k] == expected[k]) continue;
-    const bool at_crossing = (k > 0 && expected[k - 1] != expected[k]) ||
-                             (k + 1 < expected.size() && expected[k + 1] != expected[k]);
-    const bool one_cycle = (k > 0 && levels[k - 1] == expected[k - 1]) &&
-                           (k + 1 == levels.size() || levels[k + 1] == expected[k + 1]);
-    EXPECT_TRUE(at_crossing && one_cycle)
-        << "cycle " << k << ": " << to_string(levels[k]) << ", Ipopt's " << to_string(expected[k]);
-  }
+  expect_levels_as_ipopts(levels, expected);
 }
 
 }  // namespace
