@@ -36,6 +36,7 @@ struct SolveStart {
 class OcpSolver {
  public:
   virtual ~OcpSolver() = default;
+  // From the shared point as `start` says it was made, until `deadline`.
   virtual OcpSolve solve(const SolveStart& start, Deadline deadline) = 0;
 };
 
