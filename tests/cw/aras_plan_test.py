@@ -133,6 +133,7 @@ def main(plan, road, tunnels):
         "unreadable file": ["--road", "/nonexistent.xodr", "--s0", "0", "--speed", "20"],
         "missing speed": ["--road", road, "--s0", "0"],
         "unknown profile": ["--road", road, "--s0", "0", "--speed", "20", "--profile", "reckless"],
+        "unknown solver": ["--road", road, "--s0", "0", "--speed", "20", "--solver", "osqp"],
         "unknown road": ["--road", road, "--road-id", "999", "--s0", "0", "--speed", "20"],
         # One argument must not ask for unbounded work (std::length_error, exit 134, before).
         "speed 1e300": ["--road", road, "--s0", "0", "--speed", "1e300"],

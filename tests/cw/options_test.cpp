@@ -63,6 +63,12 @@ TEST(CwOptions, ErrorsNameFileAndKey) {
   };
   EXPECT_EQ(error_loading(replace("nodes: 101", "nodes: 50")),
             "cw.yaml: planner.nodes: 50 is out of range [101, 1001]");
+  EXPECT_EQ(error_loading(replace("solver: ipopt", "solver: osqp")),
+            "cw.yaml: planner.solver: 'osqp' is not one of ipopt, fast, rti");
+  EXPECT_EQ(error_loading(replace("rti_iterations: 1", "rti_iterations: 0")),
+            "cw.yaml: planner.rti_iterations: 0 is out of range [1, 20]");
+  EXPECT_EQ(error_loading(replace("rate: 10.0", "rate: 200")),
+            "cw.yaml: planner.rate: 200 is out of range [0.5, 100]");
   EXPECT_EQ(error_loading(replace("rider_profile: normal", "rider_profile: daredevil")),
             "cw.yaml: rider_profile: " + std::string(ARAS_CW_CONFIG_DIR) +
                 "/profiles/daredevil.yaml: cannot open: No such file or directory (a configuration "
