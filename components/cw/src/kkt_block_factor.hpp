@@ -41,8 +41,7 @@ class KktBlockFactor {
       general_.solve(b);
       return;
     }
-    // Column by column: Eigen solves a triangle against a matrix by blocks, whose packing
-    // costs more than the solve at these sizes.
+    // Column by column: each passes two factors, the primal and the dual side's, in turn.
     for (int c = 0; c < Columns; ++c) solve_column(b.col(c));
   }
 
@@ -92,8 +91,7 @@ class KktBlockFactor {
       solve_lower(primal_.matrixLLT(), f);
       if (dual_ > 0) {
         g = primal_coupling_.transpose().lazyProduct(f) - g;
-        solve_lower(schur_.matrixLLT(), g);
-        solve_lower_transposed(schur_.matrixLLT(), g);
+        solve_cholesky(schur_.matrixLLT(), g);
         f -= primal_coupling_.lazyProduct(g);
       }
       solve_lower_transposed(primal_.matrixLLT(), f);
@@ -102,8 +100,7 @@ class KktBlockFactor {
     // Q x = f + B^T E^-1 g,  y = E^-1 (B x - g); with E = M M^T and U = M^-1 B, Q = W + U^T U.
     solve_lower(dual_factor_.matrixLLT(), g);  // M^-1 g
     f += dual_coupling_.transpose().lazyProduct(g);
-    solve_lower(schur_primal_.matrixLLT(), f);
-    solve_lower_transposed(schur_primal_.matrixLLT(), f);
+    solve_cholesky(schur_primal_.matrixLLT(), f);
     g = dual_coupling_.lazyProduct(f) - g;
     solve_lower_transposed(dual_factor_.matrixLLT(), g);
   }

@@ -8,6 +8,17 @@ namespace aras::cw::detail {
 
 namespace {
 
+// A warm start from the shifted plan: the barrier parameter it resumes with and how close to its
+// bounds the point may stay [-] (Ipopt's warm application, the real-time iterations, and the
+// structured solver's converged solves from a plan less than a node behind).
+constexpr double kWarmBarrier = 1e-5;
+constexpr double kWarmBoundPush = 1e-6;
+// The structured solver's converged solves: the point's bound push a fraction of a node behind,
+// and both at a node behind or more [-].
+constexpr double kNearBoundPush = 1e-3;
+constexpr double kFarBarrier = 1e-2;
+constexpr double kFarBoundPush = 1e-1;
+
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const PlannerOptions& options,
                                                           bool warm) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -25,10 +36,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const PlannerOptions& 
     // Close to the solution: primal and multipliers from the shifted plan, a small fixed
     // barrier parameter instead of the adaptive search's extra linear solves.
     ipopt.SetStringValue("warm_start_init_point", "yes");
-    ipopt.SetNumericValue("warm_start_bound_push", 1e-6);
-    ipopt.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    ipopt.SetNumericValue("warm_start_bound_push", kWarmBoundPush);
+    ipopt.SetNumericValue("warm_start_mult_bound_push", kWarmBoundPush);
     ipopt.SetStringValue("mu_strategy", "monotone");
-    ipopt.SetNumericValue("mu_init", 1e-5);
+    ipopt.SetNumericValue("mu_init", kWarmBarrier);
   } else {
     ipopt.SetStringValue("mu_strategy", "adaptive");
   }
@@ -94,21 +105,21 @@ OcpSolve StructuredSolver::solve(const SolveStart& start, Deadline deadline) {
     settings.bound_push = 1e-2;
   } else if (real_time) {
     // The real-time iterations step from the shifted plan, as close to it as it lies.
-    settings.mu_init = 1e-5;
-    settings.bound_push = 1e-6;
+    settings.mu_init = kWarmBarrier;
+    settings.bound_push = kWarmBoundPush;
   } else {
     // Converging from the shifted plan, the barrier it resumes with grows with how far the road
     // moved under it. A plan a tenth of a node behind (100 Hz) is nearly the optimum: a small
-    // barrier, and a point further from its bounds than Ipopt's 1e-6, from which a rider off
-    // the last plan's steps jam against them. A plan a node behind (10 Hz) has its active set
-    // to move node by node along the horizon: from a small barrier the fraction to the boundary
-    // cuts its steps to a few percent at the path constraints, for up to 70 iterations; a
-    // larger barrier and push re-centre it first (cw_planner_benchmark, past adherence at
-    // 10 Hz: 70 to 26 iterations at worst), where at 100 Hz they would multiply the iterations
-    // by five. Between the two, both are interpolated geometrically.
+    // barrier, and a point further from its bounds than Ipopt's, from which a rider off the
+    // last plan's steps jam against them. A plan a node or more behind (10 Hz) has its active
+    // set to move node by node along the horizon: from a small barrier the fraction to the
+    // boundary cuts its steps to a few percent at the path constraints, for up to 70
+    // iterations; a larger barrier and push re-centre it first (cw_planner_benchmark, past
+    // adherence at 10 Hz: 70 to 26 iterations at worst), where at 100 Hz they would multiply
+    // the iterations by five. Between the two, both are interpolated geometrically.
     const double far = std::clamp(start.shift, 0.0, 1.0);
-    settings.mu_init = 1e-5 * std::pow(1e-2 / 1e-5, far);
-    settings.bound_push = 1e-3 * std::pow(1e-1 / 1e-3, far);
+    settings.mu_init = kWarmBarrier * std::pow(kFarBarrier / kWarmBarrier, far);
+    settings.bound_push = kNearBoundPush * std::pow(kFarBoundPush / kNearBoundPush, far);
   }
   settings.deadline = deadline;
   const IpmReport report = ipm_.solve(data_, point_, settings);

@@ -29,7 +29,8 @@ struct OcpSolve {
 struct SolveStart {
   bool warm = false;  // the shifted previous plan [-]
   // How far the road ahead moved under that plan, in node spacings: the planning period over
-  // the nodes' spacing in time (0.1 at 100 Hz, 1 at 10 Hz on the shipped horizon) [-] >= 0
+  // the nodes' spacing in time (on the shipped horizon 0.1-0.125 at 100 Hz, 1-1.25 at 10 Hz)
+  // [-] >= 0
   double shift = 0.0;
 };
 

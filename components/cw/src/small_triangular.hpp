@@ -1,5 +1,5 @@
 // Substitution with a Cholesky factor L (the lower triangle of Eigen's LLT::matrixLLT()) for the
-// structured interior point's small blocks, at most 23 rows. Eigen's general triangular solver
+// structured interior point's small factors, at most 13 rows. Eigen's general triangular solver
 // works by panels and matrix-vector products, whose set-up cost more than the substitution
 // itself at these sizes: about a seventh of an iteration of the interior point, before these.
 // With a fixed-size factor the loops' bounds are constants the compiler unrolls.
@@ -29,6 +29,13 @@ void solve_lower_transposed(const Eigen::MatrixBase<Factor>& l, Eigen::MatrixBas
     for (Eigen::Index j = i + 1; j < n; ++j) value -= l(j, i) * x(j);
     x(i) = value / l(i, i);
   }
+}
+
+// x = (L L^T)^-1 x
+template <class Factor, class Vector>
+void solve_cholesky(const Eigen::MatrixBase<Factor>& l, Eigen::MatrixBase<Vector>& x) {
+  solve_lower(l, x);
+  solve_lower_transposed(l, x);
 }
 
 // x = L^-1 x for a matrix x: row by row, so that its columns' substitutions, independent of

@@ -29,11 +29,13 @@ namespace aras::cw::detail {
 
 struct IpmSettings {
   double tolerance = 1e-3;  // scaled KKT error of convergence (Ipopt's tol) [-] > 0
-  // And, unscaled, as Ipopt's defaults: the dual error (dual_inf_tol), the constraints'
-  // violation (constr_viol_tol) and the complementarity (compl_inf_tol), so that a solve from a
-  // large barrier ends as close to the optimum as one from a small barrier does [-] > 0
+  // And, unscaled, Ipopt's defaults, so that a solve from a large barrier ends as close to the
+  // optimum as one from a small barrier does; the objective is in seconds.
+  // Largest Lagrangian gradient (dual_inf_tol) [s per unit of the variable] > 0
   double dual_tolerance = 1.0;
+  // Largest constraint residual (constr_viol_tol) [the constraint's unit] > 0
   double violation_tolerance = 1e-4;
+  // Largest slack times its multiplier (compl_inf_tol) [s] > 0
   double complementarity_tolerance = 1e-4;
   int max_iterations = 100;  // [-] >= 1
   // Barrier parameter at the start: small from a warm start (the point is near the optimum),
