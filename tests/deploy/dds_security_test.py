@@ -121,12 +121,25 @@ def main():
             # either way.
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()
-            wait_for_json(echo, cw_available, 15.0, "the curve warning with the gateway back")
-            remade = ["%s %s" % (name, line.split(": ")[2]) for name, node in nodes.items()
-                      for line in node.stderr_lines if "reader made again" in line]
+
+            def remade():
+                return ", ".join("%s %s" % (name, line.split(": ")[2])
+                                 for name, node in nodes.items()
+                                 for line in node.stderr_lines
+                                 if "reader made again" in line) or "none"
+            try:
+                wait_for_json(echo, cw_available, 15.0, "the curve warning with the gateway back")
+            except AssertionError as failed:
+                # What a lost pairing leaves to go on: which readers were made again, and what
+                # fusion and the curve warning said other than Fast DDS's key-material warning.
+                said = ["%s: %s" % (name, line) for name in ("fusion", "cw")
+                        for line in nodes[name].stderr_lines[-40:]
+                        if "No key material" not in line]
+                last = " | ".join(said[-8:]) or "none"
+                raise AssertionError("%s; readers made again: %s; last lines: %s"
+                                     % (failed, remade(), last)) from None
             report.append("own gateway back: curve warning available after %.2f s (readers made "
-                          "again over the run: %s)" % (time.monotonic() - back,
-                                                       ", ".join(remade) or "none"))
+                          "again over the run: %s)" % (time.monotonic() - back, remade()))
 
             owning = secured([PROBE, "--component", "fcw", "forge", "--function", CURVE, "--as",
                               CURVE], security, "fcw", "fcw owning the curve warning's instance")
