@@ -26,12 +26,6 @@ namespace {
 
 constexpr std::int64_t kInputCheckPeriodNs = 20'000'000;  // start-up timeouts are timed by this
 
-// Lockstep readers and writers keep what a step produces until the step that consumes it: a
-// peer may publish several samples of one topic while this node is still busy. The recorder's
-// readers keep as many, so that a loaded machine delays what it records but loses none of it
-// (with the profiles' keep-last-1 and a core busy it lost 28 clock ticks in a row).
-constexpr std::int32_t kDeepHistoryDepth = 64;
-
 aras::msg::HealthState to_idl(HealthState state) {
   switch (state) {
     case HealthState::kStarting:
@@ -72,19 +66,6 @@ void adapt_to_clock(Qos& qos, bool simulated, bool lockstep) {
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = kDeepHistoryDepth;
-}
-
-// A keyed topic holds one instance per component or function. Fast DDS's default room, 10
-// instances, is the demo's process count exactly: the samples of an 11th writer would be refused
-// ("History has reached the maximum number of instances") and, in lockstep, stall the run.
-constexpr std::int32_t kMaxInstances = 64;
-
-void make_room_for_instances(dds::DataReaderQos& qos) {
-  auto& limits = qos.resource_limits();
-  if (qos.history().kind == dds::KEEP_LAST_HISTORY_QOS)
-    limits.max_samples_per_instance = qos.history().depth;
-  limits.max_instances = kMaxInstances;
-  limits.max_samples = kMaxInstances * limits.max_samples_per_instance;
 }
 
 // Tells InstanceOwners which partitions each writer of a keyed topic publishes in, and the node
@@ -262,10 +243,7 @@ void Node::create_reader(const std::string& topic, dds::TopicDataType* type,
     throw NodeError(options_.dds_topic_profiles_file + ": no data_reader profile '" + topic + "'");
   }
   adapt_to_clock(qos, clock_.simulated(), lockstep());
-  if (every_sample) {
-    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = std::max(qos.history().depth, kDeepHistoryDepth);
-  }
+  if (every_sample) keep_every_sample(qos);
   if (keyed) make_room_for_instances(qos);
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, qos, subscription);
   if (reader == nullptr) throw NodeError(refused("reader", topic));

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
@@ -30,6 +31,19 @@ void without_type_objects(dds::TypeSupport& support) {
   // alone; our own tools take the types from the IDL (register_all_types).
   support->auto_fill_type_object(false);
   support->auto_fill_type_information(false);
+}
+
+void keep_every_sample(dds::DataReaderQos& qos) {
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = std::max(qos.history().depth, kDeepHistoryDepth);
+}
+
+void make_room_for_instances(dds::DataReaderQos& qos) {
+  auto& limits = qos.resource_limits();
+  if (qos.history().kind == dds::KEEP_LAST_HISTORY_QOS)
+    limits.max_samples_per_instance = qos.history().depth;
+  limits.max_instances = kMaxInstances;
+  limits.max_samples = kMaxInstances * limits.max_samples_per_instance;
 }
 
 namespace {

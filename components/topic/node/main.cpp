@@ -242,10 +242,13 @@ class TopicReader {
       throw std::runtime_error("cannot create topic " + args.topic);
     }
     // The topic's own profile, but no deadline: a tool judges no freshness, and a reader
-    // requesting none matches every writer, whatever deadline it offers.
+    // requesting none matches every writer, whatever deadline it offers. A deep history: echo
+    // prints, and hz counts, every sample of a writer in lockstep, faster than real time too.
     dds::DataReaderQos qos;
     if (subscriber_->get_datareader_qos_from_profile(args.topic, qos) == ReturnCode_t::RETCODE_OK) {
       qos.deadline().period = eprosima::fastrtps::c_TimeInfinite;
+      aras::runtime::keep_every_sample(qos);
+      if (support->m_isGetKeyDefined) aras::runtime::make_room_for_instances(qos);
       reader_ = subscriber_->create_datareader(topic_, qos, &listener_);
     }
     if (reader_ == nullptr) {

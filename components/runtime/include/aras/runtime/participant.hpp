@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <stdexcept>
 #include <string>
@@ -74,5 +75,24 @@ void delete_participant(eprosima::fastdds::dds::DomainParticipant*& participant)
 // Every type the runtime registers goes without its TypeObject and TypeInformation in discovery:
 // they crash other Fast DDS 2.9 participants that have not registered our types (see node.cpp).
 void without_type_objects(eprosima::fastdds::dds::TypeSupport& support);
+
+// Lockstep readers and writers keep what a step produces until the step that consumes it: a
+// peer may publish several samples of one topic while this node is still busy. The recorder's
+// readers, and aras-topic's, keep as many, so that a loaded machine delays what they take but
+// loses none of it (with the profiles' keep-last-1 and a core busy the recorder lost 28 clock
+// ticks in a row, and `aras-topic echo` warnings of a lockstep ride).
+constexpr std::int32_t kDeepHistoryDepth = 64;
+
+// A reader that takes every sample late rather than the last one only: a keep-last history of
+// at least kDeepHistoryDepth samples per instance.
+void keep_every_sample(eprosima::fastdds::dds::DataReaderQos& qos);
+
+// A keyed topic holds one instance per component or function. Fast DDS's default room, 10
+// instances, is the demo's process count exactly: the samples of an 11th writer would be refused
+// ("History has reached the maximum number of instances") and, in lockstep, stall the run.
+constexpr std::int32_t kMaxInstances = 64;
+
+// Room in a keyed topic's reader for kMaxInstances instances of its history each.
+void make_room_for_instances(eprosima::fastdds::dds::DataReaderQos& qos);
 
 }  // namespace aras::runtime
