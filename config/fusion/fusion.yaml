@@ -28,3 +28,4 @@ fusion:
   degraded_after: 2.0         # [s] without an accepted fix: DEGRADED
   invalid_after: 30.0         # [s]: not valid
   max_prediction_step: 0.02   # a longer gap between samples is integrated in such steps [s]
+  restart_after: 1.0          # no sensor sample this long: start again from the next fix [s]

@@ -37,10 +37,12 @@ inline bool valid(const gateway::TopicSample& s, const char* name) {
 }
 
 // Rides `scenario` to its end (or `until` seconds), calling `on_imu` after each IMU sample with
-// the truth and the estimate of that instant. `tamper` may change a GNSS sample (a jump).
+// the truth and the estimate of that instant. `tamper` may change a GNSS sample (a jump);
+// `silent` [s] drops every frame while it says so (the gateway gone).
 inline void ride(const ridesim::Scenario& scenario, const FusionOptions& options,
                  const std::function<void(const ridesim::Truth&, const Estimator&)>& on_imu,
-                 double until = 1e9, const std::function<void(GnssSample&)>& tamper = nullptr) {
+                 double until = 1e9, const std::function<void(GnssSample&)>& tamper = nullptr,
+                 const std::function<bool(double)>& silent = nullptr) {
   const gateway::Dbc& dbc = gateway::testing_support::vehicle_dbc();
   ridesim::Simulation sim(scenario, dbc);
   const road::GeoProjection projection(sim.map().header);
@@ -55,6 +57,7 @@ inline void ride(const ridesim::Scenario& scenario, const FusionOptions& options
   for (int step = 1; !sim.ended() && step * 0.002 <= until + 1e-9; ++step) {
     frames.clear();
     sim.advance_to(step * 0.002, frames);
+    if (silent && silent(step * 0.002)) continue;
     for (const gateway::CanFrame& frame : frames) {
       gw.on_frame(frame, frame.timestamp);
       gw.take_samples(samples);

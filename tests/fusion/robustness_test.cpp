@@ -1,6 +1,7 @@
 // What the estimator does when a sensor misbehaves or the motorcycle stands still: a stationary
-// start, a GNSS jump, a GNSS outage (dead reckoning, DEGRADED, then invalid), a gap in the IMU;
-// and whether its covariance can be trusted (the normalized estimation error squared).
+// start, a GNSS jump, a GNSS outage (dead reckoning, DEGRADED, then invalid), every sensor silent
+// (the gateway gone); and whether its covariance can be trusted (the normalized estimation error
+// squared).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -129,6 +130,61 @@ TEST(Robustness, AGnssOutageDeadReckonsThenDegradesThenIsInvalid) {
   EXPECT_FALSE(lost.at[0].second.valid);
   EXPECT_EQ(lost.at[0].second.reason.rfind("GNSS outage of 6 s: position no longer known", 0), 0u)
       << lost.at[0].second.reason;
+}
+
+TEST(Robustness, EverySensorSilentIsRecoveredFrom) {
+  // The gateway restarted, the bus unplugged: no sample at all for a while, anywhere on a ride.
+  // 2 s after the sensors are back the estimate must be on the road again, and stay so; carried
+  // across 3 s it was up to 150 m off, refusing every fix after.
+  int rides = 0;
+  for (const char* name : {"demo", "curves_comfortable"}) {
+    for (double start = 6.0; start < 24.0; start += 4.0) {  // the demo ends at 35-37 s
+      for (double length : {0.5, 3.0, 9.0}) {
+        double worst_position = 0.0, worst_yaw = 0.0, valid_again = 1e9;
+        std::string why_not;
+        test::ride(
+            scenario(name), shipped_options(),
+            [&](const ridesim::Truth& t, const Estimator& estimator) {
+              const Estimate& e = estimator.estimate();
+              if (t.time >= start + length && e.valid && valid_again > 1e8) valid_again = t.time;
+              if (t.time < start + length + 2.0) return;
+              worst_position = std::max(worst_position, std::hypot(e.x - t.x, e.y - t.y));
+              worst_yaw = std::max(worst_yaw, std::abs(road::wrap_angle(e.yaw - t.yaw)));
+              if ((!e.valid || e.degraded) && why_not.empty()) why_not = e.reason;
+            },
+            start + length + 8.0, nullptr,
+            [&](double time) { return time >= start && time < start + length; });
+        const std::string ride =
+            std::string(name) + ", silent " + std::to_string(length) + " s from " +
+            std::to_string(start) + " s";
+        EXPECT_LT(worst_position, 1.5) << ride;
+        EXPECT_LT(worst_yaw, 0.1) << ride;
+        EXPECT_EQ(why_not, "") << ride;
+        EXPECT_LT(valid_again - (start + length), 0.5) << ride;
+        ++rides;
+      }
+    }
+  }
+  EXPECT_EQ(rides, 2 * 5 * 3);
+}
+
+TEST(Robustness, AfterTheSensorsWereSilentItSaysItStartedAgain) {
+  Estimator estimator(shipped_options(), nullptr);
+  ImuSample imu;
+  imu.accel[2] = 9.81;
+  for (int i = 0; i <= 100; ++i) {
+    imu.time = 0.01 * i;
+    estimator.imu(imu);
+  }
+  EXPECT_EQ(estimator.estimate().reason, "no GNSS fix yet");
+  imu.time += 5.0;  // no sample of any sensor for 5 s
+  estimator.imu(imu);
+  EXPECT_FALSE(estimator.estimate().valid);
+  EXPECT_EQ(estimator.estimate().reason,
+            "started again after 5.0 s without a sensor: no GNSS fix yet");
+  imu.time += 0.01;
+  estimator.imu(imu);
+  EXPECT_EQ(estimator.estimate().time, imu.time) << "it runs on from there";
 }
 
 TEST(Robustness, TheCovarianceIsConsistentWithTheErrors) {

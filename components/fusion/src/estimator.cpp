@@ -34,11 +34,22 @@ Eigen::Vector2d specific_force(const Estimator::Vector& x, double arm, double g)
 
 Estimator::Estimator(const FusionOptions& options, const road::GeoProjection* projection)
     : options_(options), projection_(projection) {
-  // Nothing known yet: the first fix places the motorcycle, the first course orients it.
-  const double initial[kStates] = {1e3, 1e3, kPi, 10.0, 3.0,  0.5, 1.0,
-                                   0.2, 0.5, 5.0, 0.01, 0.01, 0.01};
-  for (int i = 0; i < kStates; ++i) p_(i, i) = initial[i] * initial[i];
+  constexpr double kBiasStd = 0.01;  // [rad/s]
+  for (int i = kBiasX; i <= kBiasZ; ++i) p_(i, i) = kBiasStd * kBiasStd;
+  forget_motion();
   estimate_.reason = "no IMU sample yet";
+}
+
+// The first fix places the motorcycle, the first course orients it. The gyros' biases are the
+// sensor's, not the motion's: they are kept.
+void Estimator::forget_motion() {
+  constexpr double kInitialStd[kBiasX] = {1e3, 1e3, kPi, 10.0, 3.0, 0.5, 1.0, 0.2, 0.5, 5.0};
+  x_.head<kBiasX>().setZero();
+  p_.topRows<kBiasX>().setZero();
+  p_.leftCols<kBiasX>().setZero();
+  for (int i = 0; i < kBiasX; ++i) p_(i, i) = kInitialStd[i] * kInitialStd[i];
+  position_known_ = heading_known_ = false;
+  last_fix_ = -1.0;
 }
 
 void Estimator::predict(double time) {
@@ -48,6 +59,15 @@ void Estimator::predict(double time) {
   }
   // A sample older than the state is applied to it as it is: at most a sample period late.
   if (time <= time_) return;
+  // No sensor at all for so long (the gateway or the bus gone): the model carried across such a
+  // gap is wrong by tens of metres, and a heading that far off refuses every later fix, so the
+  // estimate starts again from the next fix and course instead.
+  if (time - time_ > options_.restart_after) {
+    silence_ = time - time_;
+    forget_motion();
+    time_ = time;
+    return;
+  }
   // A gap (lost IMU frames: the wheels and GNSS carry on) is integrated in short steps.
   const int steps = static_cast<int>(std::ceil((time - time_) / options_.max_prediction_step));
   const double dt = (time - time_) / steps;
@@ -198,7 +218,6 @@ void Estimator::imu(const ImuSample& sample) {
 void Estimator::wheels(const WheelSample& sample) {
   if (!sample.valid) return;
   predict(sample.time);
-  last_wheels_ = sample.time;
   Eigen::Matrix<double, 1, kStates> h = Eigen::Matrix<double, 1, kStates>::Zero();
   h(0, kSpeed) = 1.0;
   Eigen::Matrix<double, 1, 1> y, noise;
@@ -317,6 +336,7 @@ void Estimator::update_estimate() {
   char reason[96];
   e.reason.clear();
   e.degraded = false;
+  if (position_known_ && heading_known_) silence_ = 0.0;
   if (!position_known_) {
     e.reason = "no GNSS fix yet";
   } else if (!heading_known_) {
@@ -328,6 +348,10 @@ void Estimator::update_estimate() {
     std::snprintf(reason, sizeof reason, "GNSS outage of %.1f s: dead reckoning", outage);
     e.reason = reason;
     e.degraded = true;
+  }
+  if (silence_ > 0.0) {
+    std::snprintf(reason, sizeof reason, "started again after %.1f s without a sensor: ", silence_);
+    e.reason.insert(0, reason);
   }
   e.valid = e.reason.empty() || e.degraded;
 }

@@ -39,6 +39,7 @@ FusionOptions load_fusion_options(const runtime::ConfigNode& config) {
   o.degraded_after = f.number_or("degraded_after", o.degraded_after, 0.1, 600.0);
   o.invalid_after = f.number_or("invalid_after", o.invalid_after, o.degraded_after, 3600.0);
   o.max_prediction_step = f.number_or("max_prediction_step", o.max_prediction_step, 0.001, 0.1);
+  o.restart_after = f.number_or("restart_after", o.restart_after, 0.1, 10.0);
   return o;
 }
 

@@ -101,6 +101,8 @@ class Estimator {
  private:
   // To `time` [s]; a step of `dt` [s].
   void predict(double time);
+  // Position, heading and motion unknown again, the gyros' biases kept.
+  void forget_motion();
   void propagate(double dt);
   // A scalar or vector update with innovation `y`, measurement Jacobian `h` and noise `r`;
   // returns the NIS. `gate` > 0 refuses (returns -1) an update whose NIS exceeds it.
@@ -117,8 +119,7 @@ class Estimator {
   bool position_known_ = false;  // a GNSS fix placed the motorcycle
   bool heading_known_ = false;   // a course at speed (or a fix track) gave the heading
   double last_fix_ = -1.0;       // time of the last accepted GNSS fix [s]
-  double last_wheels_ = -1.0;    // [s]
-  int rejected_in_a_row_ = 0;
+  double silence_ = 0.0;         // the gap that made the filter start again, until placed [s]
   Estimate estimate_;
   InnovationStatistics statistics_;
   double nis_sum_[3] = {0, 0, 0};
