@@ -17,6 +17,7 @@
 usage: dds_security_test.py DDS_SECURITY_SCRIPT BUILD_DIR CONFIG_DIR
 """
 
+import json
 import os
 import re
 import subprocess
@@ -55,6 +56,38 @@ def heard(chain, topic, env, within):
             break
         samples += line.startswith("{")
     return samples, code
+
+
+def last_samples(chain, security, topic, key, seconds=3):
+    """The last sample of each `key` value a granted reader of `topic` hears in `seconds`."""
+    echo = secured([chain.binary("topic"), "echo", topic, "--json", "--timeout", str(seconds)],
+                   security, "topic-tool", "echo " + topic)
+    echo.wait(seconds + 20)
+    last = {}
+    while True:
+        line = echo.next_line(0.2)
+        if line is None:
+            return last
+        if line.startswith("{"):
+            sample = json.loads(line)
+            last[sample[key]] = sample
+
+
+def diagnosis(chain, security, shown):
+    """What a chain that does not come back leaves to go on: the health of fusion, road and cw,
+    with their inputs (which matched a writer and still hear nothing, which have none), the
+    curve warning's own last word, and what the HMI last showed (`shown`)."""
+    health = last_samples(chain, security, "aras/health", "component_name")
+    warning = last_samples(chain, security, "aras/warning", "function").get(CURVE)
+    out = ["%s %s %r, inputs: %s" % (name, health[name]["state"], health[name]["reason"], ", ".join(
+        "%s writers %d samples %d age %.1f s" % (i["topic"], i["writers"], i["samples"], i["age"])
+        for i in health[name]["inputs"])) if name in health else name + " no health"
+        for name in ("fusion", "road", "cw")]
+    out.append("cw said: %s" % ("%s %r" % (warning["level"], warning["reason"]) if warning
+                                else "nothing"))
+    out.append("the HMI last showed: %s" % ("unavailable %s, %r" % (
+        shown["unavailable"], shown["reason"]) if shown else "nothing"))
+    return "; ".join(out)
 
 
 def cw_available(c):
@@ -115,29 +148,33 @@ def main():
                 report.append("%s gateway: curve warning unavailable for %.0f s" %
                               (label, SILENT_FOR))
 
-            # Fast DDS 2.9 sometimes leaves a reader deaf to a restarted secured writer; 3 s
-            # after a participant authenticated, a node makes again each reader no writer
-            # matches (Node::repair_secure_pairings), so the chain is back within a few seconds
-            # either way.
+            # 3 s after a participant authenticated, a node makes again each reader no writer
+            # matches (Node::repair_secure_pairings, against Fast DDS 2.9's token races).
             nodes["gateway"] = secured(gateway_args, security, name="gateway")
             back = time.monotonic()
 
             def remade():
-                return ", ".join("%s %s" % (name, line.split(": ")[2])
+                return ", ".join("%s %s" % (name, found.group(1))
                                  for name, node in nodes.items()
-                                 for line in node.stderr_lines
-                                 if "reader made again" in line) or "none"
+                                 for found in (re.search(r": (\S+): no writer matched since", line)
+                                               for line in node.stderr_lines) if found) or "none"
+            shown = [None]
+
+            def back_available(command):
+                shown[0] = command
+                return cw_available(command)
             try:
-                wait_for_json(echo, cw_available, 15.0, "the curve warning with the gateway back")
+                wait_for_json(echo, back_available, 15.0, "the curve warning with the gateway back")
             except AssertionError as failed:
-                # What a lost pairing leaves to go on: which readers were made again, and what
-                # fusion and the curve warning said other than Fast DDS's key-material warning.
+                # Which readers were made again, and what fusion and the curve warning said
+                # other than Fast DDS's key-material warning.
                 said = ["%s: %s" % (name, line) for name in ("fusion", "cw")
                         for line in nodes[name].stderr_lines[-40:]
                         if "No key material" not in line]
                 last = " | ".join(said[-8:]) or "none"
-                raise AssertionError("%s; readers made again: %s; last lines: %s"
-                                     % (failed, remade(), last)) from None
+                raise AssertionError("%s; readers made again: %s; last lines: %s; %s"
+                                     % (failed, remade(), last,
+                                        diagnosis(chain, security, shown[0]))) from None
             report.append("own gateway back: curve warning available after %.2f s (readers made "
                           "again over the run: %s)" % (time.monotonic() - back, remade()))
 
@@ -187,7 +224,9 @@ def main():
                     ("imu publisher", [PROBE, "--component", "cw", "pub"], ("aras/sensor/imu",))]:
                 borrowed = secured(args, security, "cw", name + " as cw")
                 code = borrowed.wait(20)
-                reason = " | ".join(borrowed.stderr_lines[-2:])
+                # The runtime's line, wherever Fast DDS's own (from its log thread) fall.
+                reason = next((line for line in borrowed.stderr_lines if "cannot create a" in line),
+                              " | ".join(borrowed.stderr_lines[-2:]))
                 topic = re.search(r"cannot create a (?:reader|writer) of (\S+):", reason)
                 check(code != 0 and "does not grant it to 'cw'" in reason and topic and
                       topic.group(1).startswith(refused),

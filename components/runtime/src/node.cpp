@@ -365,11 +365,12 @@ void Node::take_inputs() {
   for (auto& mirror : mirrors_) mirror.reader->process();
 }
 
-// Fast DDS 2.9 sometimes leaves a reader deaf to the writers of a participant that has just
-// authenticated, for good ("No key material yet": its crypto tokens lost, README.md,
-// "DDS-Security"). A reader made again has fresh tokens exchanged for it. So a while after a
-// participant authenticated, each reader no writer matches is made again, once per authentication:
-// one that has no writer to hear costs a reader's discovery, nothing more.
+// A guard against the races in Fast DDS 2.9's crypto-token exchange that upstream fixed later
+// (README.md, "DDS-Security"): endpoint tokens are sent once, so a lost one leaves a reader
+// unmatched with a participant that has just authenticated, for good. A reader made again has
+// fresh tokens exchanged for it. So a while after a participant authenticated, each reader no
+// writer matches is made again, once per authentication: one that has no writer to hear costs a
+// reader's discovery, nothing more.
 void Node::repair_secure_pairings() {
   const std::uint64_t authorized = last_authorized_ns_.load();
   if (authorized == 0 || authorized == repaired_after_ns_ ||
