@@ -154,9 +154,8 @@ TEST(Robustness, EverySensorSilentIsRecoveredFrom) {
             },
             start + length + 8.0, nullptr,
             [&](double time) { return time >= start && time < start + length; });
-        const std::string ride =
-            std::string(name) + ", silent " + std::to_string(length) + " s from " +
-            std::to_string(start) + " s";
+        const std::string ride = std::string(name) + ", silent " + std::to_string(length) +
+                                 " s from " + std::to_string(start) + " s";
         EXPECT_LT(worst_position, 1.5) << ride;
         EXPECT_LT(worst_yaw, 0.1) << ride;
         EXPECT_EQ(why_not, "") << ride;
