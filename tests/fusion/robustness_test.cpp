@@ -139,7 +139,7 @@ TEST(Robustness, EverySensorSilentIsRecoveredFrom) {
   int rides = 0;
   for (const char* name : {"demo", "curves_comfortable"}) {
     for (double start = 6.0; start < 24.0; start += 4.0) {  // the demo ends at 35-37 s
-      for (double length : {0.5, 3.0, 9.0}) {
+      for (double length : {0.5, 3.0, 6.0, 9.0}) {
         double worst_position = 0.0, worst_yaw = 0.0, valid_again = 1e9;
         std::string why_not;
         test::ride(
@@ -164,7 +164,7 @@ TEST(Robustness, EverySensorSilentIsRecoveredFrom) {
       }
     }
   }
-  EXPECT_EQ(rides, 2 * 5 * 3);
+  EXPECT_EQ(rides, 2 * 5 * 4);
 }
 
 TEST(Robustness, AfterTheSensorsWereSilentItSaysItStartedAgain) {
