@@ -44,33 +44,31 @@ def secured(process_args, security, identity=None, name=None):
     return Process(process_args, env=env, name=name)
 
 
-def heard(chain, topic, env, within):
-    """How many samples of `topic` an aras-topic echo with `env` receives in `within` s."""
+def echoed(chain, topic, env, within):
+    """The JSON samples of `topic` an aras-topic echo with `env` receives in `within` s, and its
+    exit code."""
     echo = Process([chain.binary("topic"), "echo", topic, "--json", "--timeout", str(within)],
                    env=env, name="echo " + topic)
     code = echo.wait(within + 20)
-    samples = 0
+    samples = []
     while True:
         line = echo.next_line(0.2)
         if line is None:
-            break
-        samples += line.startswith("{")
-    return samples, code
+            return samples, code
+        if line.startswith("{"):
+            samples.append(json.loads(line))
+
+
+def heard(chain, topic, env, within):
+    """How many samples of `topic` an aras-topic echo with `env` receives in `within` s."""
+    samples, code = echoed(chain, topic, env, within)
+    return len(samples), code
 
 
 def last_samples(chain, security, topic, key, seconds=3):
     """The last sample of each `key` value a granted reader of `topic` hears in `seconds`."""
-    echo = secured([chain.binary("topic"), "echo", topic, "--json", "--timeout", str(seconds)],
-                   security, "topic-tool", "echo " + topic)
-    echo.wait(seconds + 20)
-    last = {}
-    while True:
-        line = echo.next_line(0.2)
-        if line is None:
-            return last
-        if line.startswith("{"):
-            sample = json.loads(line)
-            last[sample[key]] = sample
+    granted = {"ARAS_DDS_SECURITY": security, "ARAS_DDS_IDENTITY": "topic-tool"}
+    return {sample[key]: sample for sample in echoed(chain, topic, granted, seconds)[0]}
 
 
 def diagnosis(chain, security, shown):
@@ -172,9 +170,12 @@ def main():
                         for line in nodes[name].stderr_lines[-40:]
                         if "No key material" not in line]
                 last = " | ".join(said[-8:]) or "none"
+                try:
+                    found = diagnosis(chain, security, shown[0])
+                except Exception as error:  # the failure's own message must not be lost
+                    found = "no diagnosis: %r" % error
                 raise AssertionError("%s; readers made again: %s; last lines: %s; %s"
-                                     % (failed, remade(), last,
-                                        diagnosis(chain, security, shown[0]))) from None
+                                     % (failed, remade(), last, found)) from None
             report.append("own gateway back: curve warning available after %.2f s (readers made "
                           "again over the run: %s)" % (time.monotonic() - back, remade()))
 

@@ -59,9 +59,9 @@ void Estimator::predict(double time) {
   }
   // A sample older than the state is applied to it as it is: at most a sample period late.
   if (time <= time_) return;
-  // No sensor at all for so long (the gateway or the bus gone): the model carried across such a
-  // gap is wrong by tens of metres, and a heading that far off refuses every later fix, so the
-  // estimate starts again from the next fix and course instead.
+  // No sample applied for so long (the gateway or the bus gone): carried across by the model, a
+  // gap of 3 s or more can leave the estimate tens of metres off, its heading so wrong that
+  // every later fix is refused, so the estimate starts again from the next fix and course.
   if (time - time_ > options_.restart_after) {
     silence_ = time - time_;
     forget_motion();

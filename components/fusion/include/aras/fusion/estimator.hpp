@@ -101,9 +101,9 @@ class Estimator {
  private:
   // To `time` [s]; a step of `dt` [s].
   void predict(double time);
+  void propagate(double dt);
   // Position, heading and motion unknown again, the gyros' biases kept.
   void forget_motion();
-  void propagate(double dt);
   // A scalar or vector update with innovation `y`, measurement Jacobian `h` and noise `r`;
   // returns the NIS. `gate` > 0 refuses (returns -1) an update whose NIS exceeds it.
   template <int M>

@@ -43,9 +43,9 @@ struct FusionOptions {
   double invalid_after = 30.0;    // ... and this long: no valid estimate [s]
   // A longer gap between samples is integrated in steps of this [s].
   double max_prediction_step = 0.02;
-  // No sample of any sensor this long: the estimate starts again, as at start-up [s]. Gaps of
-  // up to 2 s are carried across within 1.5 m and 0.1 rad, 3 s may leave the estimate 150 m
-  // off for good (tests/fusion/robustness_test.cpp).
+  // No sample applied this long (an invalid wheel or GNSS sample is not; an IMU sample is): the
+  // estimate starts again, as at start-up [s]. Gaps of up to 2 s are carried across within 1.5 m
+  // and 0.1 rad, 3 s may leave the estimate 150 m off for good (tests/fusion/robustness_test.cpp).
   double restart_after = 1.0;
 };
 
