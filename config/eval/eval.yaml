@@ -20,6 +20,16 @@ response:
 truth:
   envelope_limit: 1.0       # a curve ridden above this envelope use is beyond the envelope [-]
   warn_window: 10.0         # an onset up to this long before a curve's entry is about it [s]
+  # The last comfortable braking point of a curve: the latest place from which braking at this
+  # keeps the rider holding its speed inside the envelope's lateral limit through the curve
+  # (about 0.3 g, a driver's planned braking in curve-speed and collision warning practice)
+  # [m/s^2] 0.5-10.
+  comfortable_braking: 3.0
+  # A curve warning is in time when its onset is from reaction_time [s] 0-10 to max_lead [s]
+  # (above reaction_time, up to 60) before that point; later is late, earlier early.
+  reaction_time: 1.0
+  max_lead: 5.0
+  false_alarm_use: 0.8      # a warning about a curve asking at most this of the envelope is false [-]
 
 # Figs. 6 and 7, around one curve-warning onset of the first log given.
 figures:

@@ -113,15 +113,104 @@ TEST(TruthJudgement, AWarningToARiderAlreadySlowingEnoughIsAFalseAlarm) {
   EXPECT_LT(e.episodes[0].projected_speed, e.curves[0].envelope_speed);
 }
 
-TEST(TruthJudgement, AWarningInsideACurveTakenTooFastIsAboutTheNextAndTheFirstIsMissed) {
+TEST(TruthJudgement, AWarningRaisedInsideACurveTakenTooFastIsLateForIt) {
   Ride ride = s_bends(25.0);
   ride.warnings = {cw(12.5, WarningLevel::kCautionary, 0.0), cw(13.0, WarningLevel::kNone)};
   const RideEvaluation e = evaluate(ride, options());
-  EXPECT_EQ(e.episodes[0].curve, 1);  // past the left-hander's apex: about the right-hander
-  EXPECT_NEAR(e.episodes[0].lead_time, 16.0 - 12.5, 0.02);
-  EXPECT_EQ(e.episodes[0].need, Need::kNeeded);
+  EXPECT_EQ(e.episodes[0].curve, 0);  // still 1.56 of the envelope in what is left of it
+  EXPECT_EQ(e.episodes[0].verdict, Verdict::kLate);
+  EXPECT_NEAR(e.episodes[0].braking_point_lead, (275.0 - 312.5) / 25.0, 0.02);
   EXPECT_TRUE(e.curves[0].missed);
-  EXPECT_FALSE(e.curves[1].missed);
+  EXPECT_EQ(e.curves[1].verdict, Verdict::kMissed);  // passed its braking point, no warning
+  EXPECT_TRUE(e.curves[1].missed);
+}
+
+// Points every 0.25 m of a curve with a clothoid from 0 at `clothoid_from` to 0.01 1/m (100 m
+// radius) at 300 m, then the arc to 400 m.
+std::vector<CurvePoint> clothoid_into_arc(double clothoid_from) {
+  std::vector<CurvePoint> points;
+  for (double s = clothoid_from; s <= 400.0; s += 0.25)
+    points.push_back({s, s < 300.0 ? 0.01 * (s - clothoid_from) / (300.0 - clothoid_from) : 0.01});
+  return points;
+}
+
+TEST(LastComfortableBrakingPoint, IsWhereBrakingComfortablyReachesTheEnvelopeSpeedInTime) {
+  // No clothoid: the envelope speed is sqrt(4 m/s^2 * 100 m) = 20 m/s from 300 m on; braking at
+  // 3 m/s^2 from 25 m/s takes (625 - 400) / 6 = 37.5 m to reach it.
+  const auto arc = last_comfortable_braking_point(clothoid_into_arc(300.0), 0.0, 25.0, 4.0, 3.0);
+  ASSERT_TRUE(arc.has_value());
+  EXPECT_NEAR(*arc, 262.5, 1e-9);
+  // A 100 m clothoid: kappa = (s - 200) / 10^4, so braking from b reaches s when
+  // b = s - 625/6 + (4 * 10^4 / 6) / (s - 200), least at s - 200 = sqrt(4 * 10^4 / 6) = 81.6 m:
+  // b = 200 + 2 sqrt(4 * 10^4 / 6) - 625/6 = 259.13 m, the clothoid's point deciding it.
+  const auto clothoid =
+      last_comfortable_braking_point(clothoid_into_arc(200.0), 0.0, 25.0, 4.0, 3.0);
+  ASSERT_TRUE(clothoid.has_value());
+  EXPECT_NEAR(*clothoid, 200.0 + 2.0 * std::sqrt(4e4 / 6.0) - 625.0 / 6.0, 0.01);
+  // At or below the envelope speed there is nothing to brake for; past a point, it is not asked.
+  EXPECT_FALSE(last_comfortable_braking_point(clothoid_into_arc(200.0), 0.0, 20.0, 4.0, 3.0));
+  const auto inside =
+      last_comfortable_braking_point(clothoid_into_arc(300.0), 350.0, 25.0, 4.0, 3.0);
+  ASSERT_TRUE(inside.has_value());
+  EXPECT_NEAR(*inside, 350.0 - 37.5, 1e-9);  // behind the rider: late whatever it does
+}
+
+TEST(TruthJudgement, AWarningIsInTimeFromTheReactionTimeToFiveSecondsBeforeTheBrakingPoint) {
+  // 25 m/s into the 100 m left-hander at 300 m: its last comfortable braking point is 262.5 m,
+  // passed at 10.5 s.
+  const auto verdict_at = [](double onset) {
+    Ride ride = s_bends(25.0);
+    ride.warnings = {cw(onset, WarningLevel::kCautionary), cw(onset + 1.0, WarningLevel::kNone)};
+    return evaluate(ride, options());
+  };
+  const RideEvaluation in_time = verdict_at(9.0);
+  EXPECT_EQ(in_time.episodes[0].verdict, Verdict::kInTime);
+  EXPECT_NEAR(in_time.episodes[0].braking_point, 262.5, 0.3);
+  EXPECT_NEAR(in_time.episodes[0].braking_point_lead, 1.5, 0.02);
+  EXPECT_NEAR(in_time.curves[0].braking_time, 10.5, 0.02);
+  EXPECT_TRUE(in_time.curves[0].needed);
+  EXPECT_EQ(in_time.curves[0].verdict, Verdict::kInTime);
+  EXPECT_FALSE(in_time.curves[0].missed);
+  EXPECT_EQ(verdict_at(5.6).episodes[0].verdict, Verdict::kInTime);  // 4.9 s
+  EXPECT_EQ(verdict_at(5.0).episodes[0].verdict, Verdict::kEarly);   // 5.5 s
+  EXPECT_FALSE(verdict_at(5.0).curves[0].missed);
+  const RideEvaluation late = verdict_at(10.0);  // 0.5 s: less than the reaction time
+  EXPECT_EQ(late.episodes[0].verdict, Verdict::kLate);
+  EXPECT_EQ(late.curves[0].verdict, Verdict::kLate);
+  EXPECT_TRUE(late.curves[0].missed);
+  const VerdictCounts n = verdict_counts(late);
+  EXPECT_EQ(n.late, 1u);
+  EXPECT_EQ(n.needed, 2u);  // the right-hander's braking point (362.5 m) is passed too
+  EXPECT_EQ(n.missed, 2u);
+}
+
+TEST(TruthJudgement, ACurveThatAsksLittleGetsAFalseOrToleratedWarningAndASecondIsARepeat) {
+  Ride slow = s_bends(12.0);  // 0.36 of the envelope
+  slow.warnings = {cw(20.0, WarningLevel::kCautionary), cw(21.0, WarningLevel::kNone)};
+  const RideEvaluation f = evaluate(slow, options());
+  EXPECT_EQ(f.episodes[0].verdict, Verdict::kFalse);
+  EXPECT_NEAR(f.episodes[0].demand, 0.36, 1e-9);
+  EXPECT_EQ(f.curves[0].verdict, Verdict::kFalse);
+  EXPECT_FALSE(f.curves[0].needed);
+  Ride near = s_bends(19.0);  // 0.90: more than a false alarm's 0.8, within the envelope
+  near.warnings = {cw(12.0, WarningLevel::kCautionary), cw(12.5, WarningLevel::kNone),
+                   cw(13.0, WarningLevel::kCautionary), cw(14.0, WarningLevel::kNone)};
+  const RideEvaluation t = evaluate(near, options());
+  ASSERT_EQ(t.episodes.size(), 2u);
+  EXPECT_EQ(t.episodes[0].verdict, Verdict::kTolerated);
+  EXPECT_EQ(t.episodes[1].verdict, Verdict::kRepeat);
+  EXPECT_EQ(t.curves[0].warnings, 2);
+  EXPECT_EQ(verdict_counts(t).repeats, 1u);
+}
+
+TEST(TruthJudgement, ARiderBrakingComfortablyInTimeNeverPassesTheBrakingPoint) {
+  const RideEvaluation braking = evaluate(s_bends(25.0, -3.0, 10.0), options());  // from 250 m
+  EXPECT_LT(braking.curves[0].braking_time, 0.0);
+  EXPECT_FALSE(braking.curves[0].needed);
+  EXPECT_EQ(braking.curves[0].verdict, Verdict::kNone);
+  const RideEvaluation braking_late = evaluate(s_bends(25.0, -3.0, 11.0), options());
+  EXPECT_NEAR(braking_late.curves[0].braking_time, 10.5, 0.02);
+  EXPECT_EQ(braking_late.curves[0].verdict, Verdict::kMissed);
 }
 
 TEST(TruthJudgement, AWarningNearTheEndOfTheTruthIsNotCalledAFalseAlarm) {
@@ -210,8 +299,11 @@ TEST(Report, NamesFalseAlarmsMissedCurvesAndTheResponse) {
   write_report(report, rides, responses, figure_plans(ride, e, o.figures), {"fig10.png"});
   const std::string text = report.str();
   EXPECT_NE(text.find("| curve_warning | 1 | 0 | 1 | 0 | 0 |"), std::string::npos) << text;
-  EXPECT_NE(text.find("2 curves ridden, 2 beyond the envelope's lateral limit, 1 of them"),
-            std::string::npos);
+  EXPECT_NE(text.find("2 curves ridden, 2 beyond the envelope's lateral limit. Curve warnings: 1 "
+                      "(1 in time, 0 late, 0 early, 0 false, 0 tolerated, 0 repeated, 0 not "
+                      "judged); curves that needed one: 2, missed: 1."),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("**missed**"), std::string::npos);
   EXPECT_NE(text.find("a / b"), std::string::npos);  // a pipe must not split the table
   EXPECT_NE(text.find("| cw | aras/state/vehicle | 100 | 3 | stale |"), std::string::npos);
@@ -223,9 +315,12 @@ TEST(Report, NamesFalseAlarmsMissedCurvesAndTheResponse) {
   write_warnings_csv(csv, rides);
   EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
             "log,setup,function,onset,end,onset_level,max_level,distance_to_event,time_to_event,"
-            "curve,onset_distance,lead_time,projected_speed,need,reason");
-  EXPECT_NE(csv.str().find(",needed,\"initial preview jerk -5.2 m/s^3, a | b\""), std::string::npos)
+            "curve,onset_distance,lead_time,projected_speed,need,reason,demand,braking_point,"
+            "braking_point_lead,verdict");
+  EXPECT_NE(csv.str().find(",needed,\"initial preview jerk -5.2 m/s^3, a | b\","),
+            std::string::npos)
       << csv.str();
+  EXPECT_NE(csv.str().find(",in time\n"), std::string::npos) << csv.str();
 }
 
 TEST(FigurePlans, TakeThePlanThatRaisedTheWarningAndItsNeighbours) {

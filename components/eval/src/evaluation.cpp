@@ -14,61 +14,130 @@ bool raised(WarningLevel level) {
   return level == WarningLevel::kCautionary || level == WarningLevel::kImminent;
 }
 
-// The speed at `apex` of a rider at `distance` carrying on as it is: speed u, acceleration a_x.
-double carrying_on(double distance, double u, double a_x, double apex) {
-  return std::sqrt(std::max(0.0, u * u + 2.0 * a_x * std::max(0.0, apex - distance)));
+// The speed at `at` of a rider at `distance` carrying on as it is: speed u and, when slowing,
+// its deceleration a_x (a rider speeding up is taken as holding its speed: the definitions are
+// for a rider holding it, and a rider already slowing is not to be warned for what it does).
+double carrying_on(double distance, double u, double a_x, double at) {
+  return std::sqrt(std::max(0.0, u * u + 2.0 * std::min(0.0, a_x) * std::max(0.0, at - distance)));
 }
 
-// What a curve-warning onset is about: of the curves whose apex is still ahead and which the
-// rider will enter within the warning window, the first it would ride beyond the envelope
-// carrying on as at the onset; when there is none, the one it is in or the next (the warning
-// was not needed); -1 when no curve is that near.
+// The largest u^2 |kappa| / ay_max over what of `c` lies at or beyond `distance`, for a rider
+// there carrying on as it is [-].
+double demand(const RiddenCurve& c, double distance, double u, double a_x, double ay_max) {
+  double most = 0.0;
+  for (const CurvePoint& p : c.points) {
+    if (p.distance < distance) continue;
+    const double v = carrying_on(distance, u, a_x, p.distance);
+    most = std::max(most, v * v * std::abs(p.curvature) / ay_max);
+  }
+  return most;
+}
+
+// What a curve-warning onset is about: of the curves not yet left behind that the rider enters
+// within the warning window, the first it would ride beyond the envelope carrying on as at the
+// onset; else the first that asks more of it than a false alarm's share; else the one it is in
+// or the next; -1 when no curve is that near. `demand_of` gets that curve's demand.
 int curve_warned_about(const std::vector<RiddenCurve>& curves, const WarningEpisode& w, double u,
-                       double a_x, double warn_window) {
-  int first = -1;
+                       double a_x, const EvalOptions& options, double& demand_of) {
+  int first = -1, tolerated = -1;
+  double first_demand = 0.0, tolerated_demand = 0.0;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const RiddenCurve& c = curves[i];
     if (c.end < w.onset_distance) continue;
-    if (c.entry_time - w.onset > warn_window) break;
-    if (first < 0) first = static_cast<int>(i);
-    if (c.apex >= w.onset_distance &&
-        carrying_on(w.onset_distance, u, a_x, c.apex) > c.envelope_speed)
+    if (c.entry_time - w.onset > options.truth.warn_window) break;
+    const double d = demand(c, w.onset_distance, u, a_x, options.rider.ay_max);
+    if (d > options.truth.envelope_limit) {
+      demand_of = d;
       return static_cast<int>(i);
+    }
+    if (first < 0) {
+      first = static_cast<int>(i);
+      first_demand = d;
+    }
+    if (tolerated < 0 && d > options.truth.false_alarm_use) {
+      tolerated = static_cast<int>(i);
+      tolerated_demand = d;
+    }
   }
-  return first;
+  demand_of = tolerated >= 0 ? tolerated_demand : first_demand;
+  return tolerated >= 0 ? tolerated : first;
+}
+
+// In time, early or late: where the onset falls before the last comfortable braking point.
+Verdict timing(double lead, const TruthOptions& truth) {
+  return lead < truth.reaction_time ? Verdict::kLate
+         : lead > truth.max_lead    ? Verdict::kEarly
+                                    : Verdict::kInTime;
+}
+
+void judge_episode(const Ride& ride, const EvalOptions& options, RideEvaluation& e,
+                   WarningEpisode& w) {
+  const TruthOptions& truth = options.truth;
+  const double lateral_limit = truth.envelope_limit * options.rider.ay_max;
+  double u = 0.0, a_x = 0.0;
+  if (!interpolate(ride.truth, &TruthSample::distance, w.onset, w.onset_distance) ||
+      !interpolate(ride.truth, &TruthSample::speed, w.onset, u) ||
+      !interpolate(ride.truth, &TruthSample::accel_x, w.onset, a_x))
+    return;
+  w.curve = curve_warned_about(e.curves, w, u, a_x, options, w.demand);
+  // The truth ends within the warning window: a curve it warned about may lie beyond it.
+  const bool seen_through = ride.truth.back().time - w.onset >= truth.warn_window;
+  if (w.curve < 0) {
+    w.demand = -1.0;
+    w.need = seen_through ? Need::kNotNeeded : Need::kNotJudged;
+    w.verdict = seen_through ? Verdict::kFalse : Verdict::kNotJudged;
+    return;
+  }
+  RiddenCurve& c = e.curves[static_cast<std::size_t>(w.curve)];
+  const bool repeat = c.warnings++ > 0;
+  w.lead_time = std::max(0.0, c.entry_time - w.onset);
+  w.projected_speed = carrying_on(w.onset_distance, u, a_x, std::max(c.apex, w.onset_distance));
+  if (const auto point = last_comfortable_braking_point(c.points, w.onset_distance, u,
+                                                        lateral_limit, truth.comfortable_braking)) {
+    w.braking_point = *point;
+    w.braking_point_lead = (*point - w.onset_distance) / std::max(u, 0.1);
+  }
+  const bool needed = w.demand > truth.envelope_limit;
+  w.need = needed ? Need::kNeeded : seen_through ? Need::kNotNeeded : Need::kNotJudged;
+  w.verdict = repeat                             ? Verdict::kRepeat
+              : needed                           ? timing(w.braking_point_lead, truth)
+              : w.demand > truth.false_alarm_use ? Verdict::kTolerated
+              : seen_through                     ? Verdict::kFalse
+                                                 : Verdict::kNotJudged;
+  if (repeat) return;
+  c.needed = c.needed || needed;
+  c.lead = w.braking_point_lead;
+  c.verdict = w.verdict;
+}
+
+// When the rider, at the speed it had, first stood at or past the curve's last comfortable
+// braking point: from then on, holding that speed, no comfortable braking keeps it inside the
+// envelope. A rider slowing comfortably enough never does.
+void find_braking_point_passed(const std::vector<TruthSample>& truth, const EvalOptions& options,
+                               RiddenCurve& c) {
+  const double lateral_limit = options.truth.envelope_limit * options.rider.ay_max;
+  const auto from =
+      std::lower_bound(truth.begin(), truth.end(), c.entry_time - options.truth.warn_window,
+                       [](const TruthSample& t, double time) { return t.time < time; });
+  for (auto t = from; t != truth.end() && t->distance <= c.end; ++t) {
+    const auto point = last_comfortable_braking_point(
+        c.points, t->distance, t->speed, lateral_limit, options.truth.comfortable_braking);
+    if (point && t->distance >= *point) {
+      c.braking_time = t->time;
+      c.braking_point = t->distance;
+      return;
+    }
+  }
 }
 
 void judge(const Ride& ride, const EvalOptions& options, RideEvaluation& e) {
-  for (WarningEpisode& w : e.episodes) {
-    if (w.function != ArasFunction::kCurveWarning) continue;
-    double u = 0.0, a_x = 0.0;
-    if (!interpolate(ride.truth, &TruthSample::distance, w.onset, w.onset_distance) ||
-        !interpolate(ride.truth, &TruthSample::speed, w.onset, u) ||
-        !interpolate(ride.truth, &TruthSample::accel_x, w.onset, a_x))
-      continue;
-    w.curve = curve_warned_about(e.curves, w, u, a_x, options.truth.warn_window);
-    // The truth ends within the warning window: a curve it warned about may lie beyond it.
-    const bool seen_through = ride.truth.back().time - w.onset >= options.truth.warn_window;
-    if (w.curve < 0) {
-      // No curve near enough that a rider carrying on would take beyond the envelope.
-      w.need = seen_through ? Need::kNotNeeded : Need::kNotJudged;
-      continue;
-    }
-    RiddenCurve& c = e.curves[static_cast<std::size_t>(w.curve)];
-    ++c.warnings;
-    w.lead_time = std::max(0.0, c.entry_time - w.onset);
-    w.projected_speed = carrying_on(w.onset_distance, u, a_x, c.apex);
-    w.need = w.projected_speed > c.envelope_speed ? Need::kNeeded
-             : seen_through                       ? Need::kNotNeeded
-                                                  : Need::kNotJudged;
-  }
+  for (RiddenCurve& c : e.curves) find_braking_point_passed(ride.truth, options, c);
+  for (WarningEpisode& w : e.episodes)
+    if (w.function == ArasFunction::kCurveWarning) judge_episode(ride, options, e, w);
   for (RiddenCurve& c : e.curves) {
-    if (!c.beyond_envelope) continue;
-    // Warned in time: raised before the rider went past the envelope in it.
-    c.missed = std::none_of(e.episodes.begin(), e.episodes.end(), [&](const WarningEpisode& w) {
-      return w.curve >= 0 && &e.curves[static_cast<std::size_t>(w.curve)] == &c &&
-             w.onset <= c.beyond_time;
-    });
+    c.needed = c.needed || c.braking_time >= 0.0;
+    if (c.warnings == 0) c.verdict = c.needed ? Verdict::kMissed : Verdict::kNone;
+    c.missed = c.needed && c.verdict != Verdict::kInTime && c.verdict != Verdict::kEarly;
   }
 }
 
@@ -96,6 +165,65 @@ const char* to_string(Need need) {
       break;
   }
   return "not judged";
+}
+
+const char* to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kInTime:
+      return "in time";
+    case Verdict::kEarly:
+      return "early";
+    case Verdict::kLate:
+      return "late";
+    case Verdict::kMissed:
+      return "missed";
+    case Verdict::kFalse:
+      return "false";
+    case Verdict::kTolerated:
+      return "tolerated";
+    case Verdict::kRepeat:
+      return "repeat";
+    case Verdict::kNone:
+      return "none";
+    case Verdict::kNotJudged:
+      break;
+  }
+  return "not judged";
+}
+
+std::optional<double> last_comfortable_braking_point(const std::vector<CurvePoint>& curve,
+                                                     double from, double speed,
+                                                     double lateral_limit, double deceleration) {
+  std::optional<double> latest;
+  for (const CurvePoint& p : curve) {
+    if (p.distance < from || p.curvature == 0.0) continue;
+    const double allowed_squared = lateral_limit / std::abs(p.curvature);  // [m^2/s^2]
+    if (speed * speed <= allowed_squared) continue;
+    // Braking from b reaches p at allowed speed: speed^2 - 2 deceleration (p - b) = allowed^2.
+    const double b = p.distance - (speed * speed - allowed_squared) / (2.0 * deceleration);
+    if (!latest || b < *latest) latest = b;
+  }
+  return latest;
+}
+
+VerdictCounts verdict_counts(const RideEvaluation& evaluation) {
+  VerdictCounts n;
+  for (const WarningEpisode& w : evaluation.episodes) {
+    if (w.function != ArasFunction::kCurveWarning) continue;
+    ++n.warnings;
+    n.in_time += w.verdict == Verdict::kInTime;
+    n.early += w.verdict == Verdict::kEarly;
+    n.late += w.verdict == Verdict::kLate;
+    n.false_alarms += w.verdict == Verdict::kFalse;
+    n.tolerated += w.verdict == Verdict::kTolerated;
+    n.repeats += w.verdict == Verdict::kRepeat;
+    n.not_judged += w.verdict == Verdict::kNotJudged;
+  }
+  for (const RiddenCurve& c : evaluation.curves) {
+    n.needed += c.needed;
+    n.missed += c.missed;
+  }
+  return n;
 }
 
 std::string Ride::setup() const {
@@ -155,6 +283,7 @@ std::vector<RiddenCurve> ridden_curves(const std::vector<TruthSample>& truth,
     }
     if (here == 0) continue;
     RiddenCurve& c = curves.back();
+    c.points.push_back({t.distance, t.curvature});
     c.end = t.distance;
     c.exit_time = t.time;
     if (std::abs(t.curvature) > std::abs(c.peak_curvature)) {
@@ -166,10 +295,7 @@ std::vector<RiddenCurve> ridden_curves(const std::vector<TruthSample>& truth,
         std::max(c.max_envelope_use, cw::envelope_use(options.rider, t.accel_x, a_y));
     const double lateral = a_y / options.rider.ay_max;
     c.max_lateral_use = std::max(c.max_lateral_use, lateral);
-    if (lateral > limit && !c.beyond_envelope) {
-      c.beyond_envelope = true;
-      c.beyond_time = t.time;
-    }
+    c.beyond_envelope = c.beyond_envelope || lateral > limit;
   }
   for (RiddenCurve& c : curves)
     c.envelope_speed = std::sqrt(limit * options.rider.ay_max / std::abs(c.peak_curvature));

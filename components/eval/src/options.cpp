@@ -55,6 +55,10 @@ EvalOptions load_eval_options(const ConfigNode& config) {
   const ConfigNode t = config.child("truth");
   o.truth.envelope_limit = t.number("envelope_limit", 0.1, 10.0);
   o.truth.warn_window = t.number("warn_window", 0.0, 120.0);
+  o.truth.comfortable_braking = t.number("comfortable_braking", 0.5, 10.0);
+  o.truth.reaction_time = t.number("reaction_time", 0.0, 10.0);
+  o.truth.max_lead = t.number("max_lead", o.truth.reaction_time + 0.1, 60.0);
+  o.truth.false_alarm_use = t.number("false_alarm_use", 0.0, o.truth.envelope_limit);
 
   const ConfigNode f = config.child("figures");
   o.figures.onset = static_cast<int>(f.integer("onset", 1, 100000));

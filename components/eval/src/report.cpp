@@ -78,33 +78,30 @@ void write_ride_report(std::ostream& out, const Ride& ride, const RideEvaluation
       << "| function | warnings | reached imminent | needed | false alarms | not judged |\n"
       << "|---|---:|---:|---:|---:|---:|\n";
   for (std::size_t f = 0; f < hmi::kFunctionCount; ++f) {
-    std::size_t count = 0, imminent = 0, needed = 0, not_needed = 0, not_judged = 0;
+    std::size_t count = 0, imminent = 0, needed = 0, false_alarms = 0, not_judged = 0;
     for (const WarningEpisode& w : e.episodes) {
       if (static_cast<std::size_t>(w.function) != f) continue;
       ++count;
       imminent += w.max_level == WarningLevel::kImminent;
       needed += w.need == Need::kNeeded;
-      not_needed += w.need == Need::kNotNeeded;
+      false_alarms += w.verdict == Verdict::kFalse;
       not_judged += w.need == Need::kNotJudged;
     }
     if (count == 0) continue;
     out << "| " << hmi::to_string(static_cast<ArasFunction>(f)) << " | " << count << " | "
-        << imminent << " | " << needed << " | " << not_needed << " | " << not_judged << " |\n";
+        << imminent << " | " << needed << " | " << false_alarms << " | " << not_judged << " |\n";
   }
 
   if (truth) {
-    std::size_t beyond = 0, missed = 0;
-    for (const RiddenCurve& c : e.curves) {
-      beyond += c.beyond_envelope;
-      missed += c.missed;
-    }
+    std::size_t beyond = 0;
+    for (const RiddenCurve& c : e.curves) beyond += c.beyond_envelope;
     out << "\n### Curves (truth)\n\n"
         << e.curves.size() << " curves ridden, " << beyond
-        << " beyond the envelope's lateral limit, " << missed
-        << " of them without a warning in time (missed warnings).\n\n"
+        << " beyond the envelope's lateral limit. " << curve_warning_verdicts(e) << "\n\n"
         << "| curve | from [m] | to [m] | radius [m] | entry speed [m/s] | envelope speed [m/s] "
-           "| max lateral use | max envelope use | warnings | first lead time [s] | missed |\n"
-        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+           "| max lateral use | max envelope use | warnings | first lead time [s] "
+           "| braking point passed [m] | lead to braking point [s] | verdict | missed |\n"
+        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
     for (std::size_t i = 0; i < e.curves.size(); ++i) {
       const RiddenCurve& c = e.curves[i];
       double lead = -1.0;
@@ -118,14 +115,17 @@ void write_ride_report(std::ostream& out, const Ride& ride, const RideEvaluation
           << num(1.0 / std::abs(c.peak_curvature), 0) << " | " << num(c.entry_speed, 1) << " | "
           << num(c.envelope_speed, 1) << " | " << num(c.max_lateral_use, 2) << " | "
           << num(c.max_envelope_use, 2) << " | " << c.warnings << " | "
-          << (lead < 0.0 ? "-" : num(lead, 2)) << " | " << (c.missed ? "**missed**" : "") << " |\n";
+          << (lead < 0.0 ? "-" : num(lead, 2)) << " | "
+          << (c.braking_time < 0.0 ? "-" : num(c.braking_point, 1)) << " | "
+          << (std::isnan(c.lead) ? "-" : num(c.lead, 2)) << " | " << to_string(c.verdict) << " | "
+          << (c.missed ? "**missed**" : "") << " |\n";
     }
   }
 
   out << "\n### Warnings\n\n"
       << "| onset [s] | function | level | highest | to event [m] | to event [s] | curve "
-         "| lead time [s] | need | reason |\n"
-      << "|---:|---|---|---|---:|---:|---:|---:|---|---|\n";
+         "| lead time [s] | need | demand | to braking point [s] | verdict | reason |\n"
+      << "|---:|---|---|---|---:|---:|---:|---:|---|---:|---:|---|---|\n";
   for (const WarningEpisode& w : e.episodes) {
     out << "| " << num(w.onset, 2) << " | " << hmi::to_string(w.function) << " | "
         << level_name(w.onset_level) << " | " << level_name(w.max_level) << " | "
@@ -133,7 +133,9 @@ void write_ride_report(std::ostream& out, const Ride& ride, const RideEvaluation
         << (w.time_to_event < 0.0 ? "-" : num(w.time_to_event, 2)) << " | "
         << (w.curve < 0 ? "-" : std::to_string(w.curve + 1)) << " | "
         << (w.lead_time < 0.0 ? "-" : num(w.lead_time, 2)) << " | " << to_string(w.need) << " | "
-        << cell(w.reason) << " |\n";
+        << (w.demand < 0.0 ? "-" : num(w.demand, 2)) << " | "
+        << (std::isnan(w.braking_point_lead) ? "-" : num(w.braking_point_lead, 2)) << " | "
+        << to_string(w.verdict) << " | " << cell(w.reason) << " |\n";
   }
 
   const SolverStatistics& s = e.solver;
@@ -164,6 +166,17 @@ void write_ride_report(std::ostream& out, const Ride& ride, const RideEvaluation
 
 }  // namespace
 
+std::string curve_warning_verdicts(const RideEvaluation& evaluation) {
+  const VerdictCounts n = verdict_counts(evaluation);
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "Curve warnings: %zu (%zu in time, %zu late, %zu early, %zu false, %zu tolerated, "
+                "%zu repeated, %zu not judged); curves that needed one: %zu, missed: %zu.",
+                n.warnings, n.in_time, n.late, n.early, n.false_alarms, n.tolerated, n.repeats,
+                n.not_judged, n.needed, n.missed);
+  return text;
+}
+
 FigurePlans figure_plans(const Ride& ride, const RideEvaluation& evaluation,
                          const FigureOptions& options) {
   FigurePlans figure;
@@ -189,7 +202,8 @@ FigurePlans figure_plans(const Ride& ride, const RideEvaluation& evaluation,
 
 void write_warnings_csv(std::ostream& out, const std::vector<Evaluated>& rides) {
   out << "log,setup,function,onset,end,onset_level,max_level,distance_to_event,time_to_event,"
-         "curve,onset_distance,lead_time,projected_speed,need,reason\n";
+         "curve,onset_distance,lead_time,projected_speed,need,reason,demand,braking_point,"
+         "braking_point_lead,verdict\n";
   for (const Evaluated& r : rides) {
     for (const WarningEpisode& w : r.evaluation.episodes) {
       out << field(r.ride.file) << "," << field(r.ride.setup()) << "," << hmi::to_string(w.function)
@@ -197,14 +211,17 @@ void write_warnings_csv(std::ostream& out, const std::vector<Evaluated>& rides) 
           << level_name(w.max_level) << "," << num(w.distance_to_event) << ","
           << num(w.time_to_event) << "," << (w.curve < 0 ? 0 : w.curve + 1) << ","
           << num(w.onset_distance) << "," << num(w.lead_time) << "," << num(w.projected_speed)
-          << "," << to_string(w.need) << "," << field(w.reason) << "\n";
+          << "," << to_string(w.need) << "," << field(w.reason) << "," << num(w.demand) << ","
+          << num(w.braking_point) << "," << num(w.braking_point_lead) << "," << to_string(w.verdict)
+          << "\n";
     }
   }
 }
 
 void write_curves_csv(std::ostream& out, const std::vector<Evaluated>& rides) {
   out << "log,setup,curve,start,end,apex,peak_curvature,entry_time,exit_time,entry_speed,"
-         "envelope_speed,max_lateral_use,max_envelope_use,beyond_envelope,warnings,missed\n";
+         "envelope_speed,max_lateral_use,max_envelope_use,beyond_envelope,warnings,missed,needed,"
+         "braking_time,braking_point,lead,verdict\n";
   for (const Evaluated& r : rides) {
     for (std::size_t i = 0; i < r.evaluation.curves.size(); ++i) {
       const RiddenCurve& c = r.evaluation.curves[i];
@@ -213,7 +230,8 @@ void write_curves_csv(std::ostream& out, const std::vector<Evaluated>& rides) {
           << num(c.peak_curvature, 6) << "," << num(c.entry_time) << "," << num(c.exit_time) << ","
           << num(c.entry_speed) << "," << num(c.envelope_speed) << "," << num(c.max_lateral_use)
           << "," << num(c.max_envelope_use) << "," << c.beyond_envelope << "," << c.warnings << ","
-          << c.missed << "\n";
+          << c.missed << "," << c.needed << "," << num(c.braking_time) << ","
+          << num(c.braking_point) << "," << num(c.lead) << "," << to_string(c.verdict) << "\n";
     }
   }
 }

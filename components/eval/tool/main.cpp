@@ -139,6 +139,11 @@ int run(const Arguments& args) {
   });
 
   std::printf("aras-eval: %zu log(s) evaluated into %s\n", rides.size(), dir.c_str());
+  for (const eval::Evaluated& r : evaluated) {
+    if (!r.ride.truth.empty())
+      std::printf("%s: %s\n", r.ride.file.c_str(),
+                  eval::curve_warning_verdicts(r.evaluation).c_str());
+  }
   for (const eval::RiderResponse& r : responses) {
     std::printf(
         "Fig. 10, %s: %zu onsets, mean throttle %.3f and longitudinal acceleration "

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,42 @@ namespace aras::eval {
 // faster than the envelope allows there?
 enum class Need { kNotJudged, kNeeded, kNotNeeded };
 const char* to_string(Need need);  // "not judged", "needed", "not needed"
+
+// A curve warning judged by the definitions every test and report uses (README, "Judged against
+// the truth"), and what became of a curve: a warning is in time when its onset is between the
+// rider's reaction time and `max_lead` before the last comfortable braking point, early before
+// that, late after; false when the curve asks for at most `false_alarm_use` of the envelope;
+// tolerated between that and the envelope; a repeat when an earlier warning was about the same
+// curve. A curve that needed a warning and got none is missed; one that needed none and got none
+// is "none".
+enum class Verdict {
+  kNotJudged,
+  kInTime,
+  kEarly,
+  kLate,
+  kMissed,
+  kFalse,
+  kTolerated,
+  kRepeat,
+  kNone
+};
+// "not judged", "in time", "early", "late", "missed", "false", "tolerated", "repeat", "none"
+const char* to_string(Verdict verdict);
+
+// One truth sample inside a curve.
+struct CurvePoint {
+  double distance = 0.0;   // ridden distance [m]
+  double curvature = 0.0;  // of the lane centre, + left [1/m]
+};
+
+// The last comfortable braking point of a curve for a rider at `speed` holding it: the largest
+// ridden distance from which braking at `deceleration` keeps u^2 |kappa| within `lateral_limit`
+// at every point of the curve at or beyond `from`, clothoids included (with constant braking
+// from b, u(s)^2 = speed^2 - 2 deceleration (s - b)). None when that speed needs no braking.
+// speed [m/s], lateral_limit [m/s^2], deceleration [m/s^2] > 0, from and the result [m].
+std::optional<double> last_comfortable_braking_point(const std::vector<CurvePoint>& curve,
+                                                     double from, double speed,
+                                                     double lateral_limit, double deceleration);
 
 // One warning of one function: from the sample that raised it (CAUTIONARY or IMMINENT) to the
 // one that cleared it (NONE or UNAVAILABLE), or the end of the log.
@@ -36,6 +74,14 @@ struct WarningEpisode {
   double lead_time = -1.0;        // onset to the curve's entry, 0 inside it [s]
   double projected_speed = -1.0;  // at the curve's apex carrying on as at the onset [m/s]
   Need need = Need::kNotJudged;
+  // The curve's demand on the rider carrying on as at the onset (its speed, and its slowing if
+  // it was slowing): the largest u^2 |kappa| / ay_max over what is left of the curve [-].
+  double demand = -1.0;
+  // The last comfortable braking point at the onset's speed held, -1 none [m], and the time from
+  // the onset to it at that speed, negative past it, NaN when there is none [s].
+  double braking_point = -1.0;
+  double braking_point_lead = std::numeric_limits<double>::quiet_NaN();
+  Verdict verdict = Verdict::kNotJudged;
 };
 
 // One curve of the ridden lane (truth), where |kappa| >= curve_curvature with one sign.
@@ -52,11 +98,18 @@ struct RiddenCurve {
   // The curve's own demand: u^2 |kappa| over the envelope's lateral limit. Beyond the envelope
   // is judged on it, so that braking in a curve for something else (a car ahead, a lower limit)
   // does not count as a curve taken too fast.
-  double max_lateral_use = 0.0;  // [-]
-  bool beyond_envelope = false;  // max_lateral_use above the limit [-]
-  double beyond_time = -1.0;     // when it first went above, -1 never [s]
-  int warnings = 0;              // curve-warning episodes about it [-]
-  bool missed = false;           // beyond the envelope, no warning about it raised before [-]
+  double max_lateral_use = 0.0;    // [-]
+  bool beyond_envelope = false;    // max_lateral_use above the limit [-]
+  int warnings = 0;                // curve-warning episodes about it [-]
+  std::vector<CurvePoint> points;  // the truth's samples in it
+  // Needed a warning: the rider passed its last comfortable braking point at the speed it had
+  // there, or its first warning found the rider carrying on beyond the envelope [-].
+  bool needed = false;
+  double braking_time = -1.0;   // when the rider passed that point, -1 never [s]
+  double braking_point = -1.0;  // where [m]
+  double lead = std::numeric_limits<double>::quiet_NaN();  // its first warning's [s]
+  Verdict verdict = Verdict::kNone;  // its first warning's, or missed, or none
+  bool missed = false;               // needed, and no warning about it in time (late or none) [-]
 };
 
 struct SolverStatistics {
@@ -84,6 +137,14 @@ std::vector<RiddenCurve> ridden_curves(const std::vector<TruthSample>& truth,
                                        const EvalOptions& options);
 
 SolverStatistics solver_statistics(const std::vector<PreviewPlan>& plans);
+
+// Curve warnings of one ride by verdict, and its curves that needed one and were missed.
+struct VerdictCounts {
+  std::size_t warnings = 0, in_time = 0, early = 0, late = 0, false_alarms = 0, tolerated = 0,
+              repeats = 0, not_judged = 0;  // curve-warning episodes [-]
+  std::size_t needed = 0, missed = 0;       // curves [-]
+};
+VerdictCounts verdict_counts(const RideEvaluation& evaluation);
 
 // Everything per ride; curve warnings are judged when the ride has truth.
 RideEvaluation evaluate(const Ride& ride, const EvalOptions& options);

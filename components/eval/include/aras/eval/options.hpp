@@ -32,6 +32,14 @@ struct TruthOptions {
   double envelope_limit = 1.0;     // a curve ridden above this envelope use is beyond it [-] > 0
   // A curve-warning onset up to this long before the curve's entry is about that curve [s].
   double warn_window = 10.0;
+  // The last comfortable braking point brakes at this: about 0.3 g, what curve-speed and
+  // collision warning practice takes for a driver's planned braking [m/s^2] > 0.
+  double comfortable_braking = 3.0;
+  // A warning is in time from this long before that point (the paper's Fig. 10 reaction) [s]
+  double reaction_time = 1.0;
+  double max_lead = 5.0;  // to at most this long before it; earlier is early [s] > reaction_time
+  // A warning about a curve that asks for at most this of the envelope is false [-] < limit
+  double false_alarm_use = 0.8;
 };
 
 // Figs. 6 and 7: around one curve-warning onset of the first log.

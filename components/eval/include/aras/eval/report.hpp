@@ -43,6 +43,11 @@ void write_preview_manoeuvre_csv(std::ostream& out, const FigurePlans& figure,  
 void write_figure_info_csv(std::ostream& out, const FigurePlans& figure,
                            const EvalOptions& options);
 
+// One line of a ride's curve warnings by verdict and the curves that needed one: "Curve
+// warnings: 5 (2 in time, 1 late, 0 early, 2 false, 0 tolerated, 0 repeated, 0 not judged);
+// curves that needed one: 4, missed: 1." The report and aras-eval's summary say it.
+std::string curve_warning_verdicts(const RideEvaluation& evaluation);
+
 // The ride report: per log, the warnings per function and curve with lead times, false alarms
 // and missed warnings against the truth, the solver's figures and the deadline misses per topic;
 // then Fig. 10's means per setup. `figures` lists the files drawn, for the reader.
