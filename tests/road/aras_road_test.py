@@ -7,6 +7,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 from process_harness import check  # noqa: E402
@@ -21,6 +22,42 @@ def rows(text):
     lines = [line for line in text.splitlines() if not line.startswith("#")]
     header = lines[0].split(",")
     return header, [dict(zip(header, line.split(","))) for line in lines[1:]]
+
+
+def one_road(geometries, length, link=""):
+    """OpenDRIVE text of road 1, `length` metres of the planView `geometries`, one lane."""
+    return ('<?xml version="1.0"?><OpenDRIVE><header revMajor="1" revMinor="4"/>'
+            '<road length="%s" id="1" junction="-1">%s<planView>%s</planView><lanes>'
+            '<laneSection s="0"><right><lane id="-1" type="driving"><width sOffset="0" a="3.5" '
+            'b="0" c="0" d="0"/></lane></right></laneSection></lanes></road></OpenDRIVE>'
+            % (length, link, geometries))
+
+
+def check_map_faults(tool, directory):
+    """A planView gap is refused in one line naming road and s (exit 2); a link to a junction
+    that is not in the file (as SUMO's netconvert writes them) is one warning and the map used."""
+    gap = os.path.join(directory, "gap.xodr")
+    with open(gap, "w") as out:
+        # The 40 m clothoid from s = 120 shortened to length 0: the arc after it starts 40 m on.
+        out.write(one_road(
+            '<geometry s="0" x="0" y="0" hdg="0" length="120"><line/></geometry>'
+            '<geometry s="120" x="120" y="0" hdg="0" length="0">'
+            '<spiral curvStart="0" curvEnd="0.02"/></geometry>'
+            '<geometry s="160" x="159.3647" y="5.2727" hdg="0.4" length="40">'
+            '<arc curvature="0.02"/></geometry>', 200))
+    result = run([tool, "info", "--xodr", gap])
+    check(result.returncode == 2, "gap: exit %d" % result.returncode)
+    check(result.stderr == "aras-road: %s: road 1: planView gap of 40 m at s = 120 m: the next "
+          "geometry starts at s = 160 m\n" % gap, "gap: %r" % result.stderr)
+
+    dangling = os.path.join(directory, "dangling.xodr")
+    with open(dangling, "w") as out:
+        out.write(one_road('<geometry s="0" x="0" y="0" hdg="0" length="100"><line/></geometry>',
+                           100, '<link><predecessor elementType="junction" elementId="1"/></link>'))
+    result = run([tool, "info", "--xodr", dangling])
+    check(result.returncode == 0 and "roads: 1," in result.stdout, "dangling: %r" % result.stderr)
+    check(result.stderr == "aras-road: warning: %s: road 1: predecessor junction '1' does not "
+          "exist; the link is left out\n" % dangling, "dangling: %r" % result.stderr)
 
 
 def main(tool, roads):
@@ -80,6 +117,9 @@ def main(tool, roads):
         check(result.returncode == 2, "%r: exit %d" % (bad, result.returncode))
         check(result.stderr.startswith("aras-road: ") and len(result.stderr.splitlines()) == 1,
               "%r: %r" % (bad, result.stderr))
+
+    with tempfile.TemporaryDirectory() as directory:
+        check_map_faults(tool, directory)
 
 
 if __name__ == "__main__":

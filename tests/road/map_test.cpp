@@ -1,10 +1,14 @@
-// Parsing (errors, units, links), lanes (laneOffset and width polynomials) and the road ahead
-// (lane sections, successor roads, junctions on Town07).
+// Parsing (errors, plan-view joins, units, links), lanes (laneOffset and width polynomials) and the
+// road ahead (lane sections, successor roads, junctions on Town07).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "aras/road/geometry.hpp"
 #include "aras/road/road_ahead.hpp"
@@ -48,10 +52,6 @@ TEST(Parser, MalformedInputNamesRoadAndElement) {
             "finite decimal number");
   EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"-5\" id=\"7\"")),
             "test.xodr: road 7: road: length must be positive");
-  EXPECT_EQ(error_of(road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\"",
-                              "<link><successor elementType=\"road\" elementId=\"99\" "
-                              "contactPoint=\"start\"/></link>")),
-            "test.xodr: road 7: successor road '99' does not exist");
   EXPECT_NE(error_of("<OpenDRIVE><header/><road"), "");
   EXPECT_EQ(error_of("<?xml version=\"1.0\"?><nothing/>"), "test.xodr: no OpenDRIVE element");
   EXPECT_THROW(load_opendrive("/nonexistent.xodr"), MapError);
@@ -104,6 +104,138 @@ TEST(Parser, InconsistentRoadsAreRefused) {
   std::string twice = one;
   twice.insert(twice.find("</OpenDRIVE>"), road);
   EXPECT_EQ(error_of(twice), "test.xodr: road id 7 twice");
+}
+
+// A <geometry> of `shape` starting at s [m], (x, y) [m] and heading hdg [rad], `length` [m] long.
+std::string geometry_xml(double s, double x, double y, double hdg, double length,
+                         const std::string& shape = "<line/>") {
+  std::ostringstream xml;
+  xml.precision(17);
+  xml << "<geometry s=\"" << s << "\" x=\"" << x << "\" y=\"" << y << "\" hdg=\"" << hdg
+      << "\" length=\"" << length << "\">" << shape << "</geometry>";
+  return xml.str();
+}
+
+// Road 7, `length` [m] long, of these plan-view geometries.
+std::string plan_view_xml(const std::vector<std::string>& geometries, double length = 200.0) {
+  std::ostringstream xml;
+  xml.precision(17);
+  xml << "<?xml version=\"1.0\"?><OpenDRIVE><header/><road length=\"" << length
+      << "\" id=\"7\" junction=\"-1\"><planView>";
+  for (const std::string& geometry : geometries) xml << geometry;
+  xml << "</planView><lanes>" << kOneLane << "</lanes></road></OpenDRIVE>";
+  return xml.str();
+}
+
+// A plan view that skips road, in s or in space, was accepted and the road ahead bridged it
+// unseen; each is one line naming the road and the s.
+TEST(Parser, PlanViewGapsAreRefusedNamingRoadAndS) {
+  EXPECT_EQ(
+      error_of(plan_view_xml({geometry_xml(0, 0, 0, 0, 120), geometry_xml(160, 120, 0, 0, 40)})),
+      "test.xodr: road 7: planView gap of 40 m at s = 120 m: the next geometry starts at "
+      "s = 160 m");
+  EXPECT_EQ(
+      error_of(plan_view_xml({geometry_xml(0, 0, 0, 0, 120), geometry_xml(120, 160, 0, 0, 80)})),
+      "test.xodr: road 7: planView gap of 40 m at s = 120 m: the geometry there starts 40 m "
+      "from where the previous one ends");
+  EXPECT_EQ(
+      error_of(plan_view_xml({geometry_xml(0, 0, 0, 0, 120), geometry_xml(110, 110, 0, 0, 90)})),
+      "test.xodr: road 7: planView overlap of 10 m at s = 110 m: the geometry there starts "
+      "before the previous one ends at s = 120 m");
+  EXPECT_EQ(
+      error_of(
+          plan_view_xml({geometry_xml(0, 0, 0, 0, 100), geometry_xml(100, 100, 0, 0.05, 100)})),
+      "test.xodr: road 7: planView kink of 0.05 rad at s = 100 m: the geometry there starts in "
+      "another direction than the previous one ends");
+}
+
+// A line, a 40 m clothoid into an arc: with the clothoid shortened to length 0 the next
+// geometry starts 40 m on, in s, or (s renumbered) in space.
+TEST(Parser, ZeroLengthGeometryBetweenTwoOthersThatLeavesAGapIsRefused) {
+  const std::string clothoid = "<spiral curvStart=\"0\" curvEnd=\"0.02\"/>";
+  Geometry spiral;
+  spiral.type = GeometryType::kSpiral;
+  spiral.x = 120.0;
+  spiral.length = 40.0;
+  spiral.curv_end = 0.02;
+  const Pose end = geometry_pose(spiral, spiral.length);
+  const std::string arc = "<arc curvature=\"0.02\"/>";
+  const std::string line = geometry_xml(0, 0, 0, 0, 120);
+  EXPECT_EQ(error_of(plan_view_xml({line, geometry_xml(120, 120, 0, 0, 40, clothoid),
+                                    geometry_xml(160, end.x, end.y, end.hdg, 40, arc)})),
+            "")
+      << "the road intact";
+  EXPECT_EQ(error_of(plan_view_xml({line, geometry_xml(120, 120, 0, 0, 0, clothoid),
+                                    geometry_xml(160, end.x, end.y, end.hdg, 40, arc)})),
+            "test.xodr: road 7: planView gap of 40 m at s = 120 m: the next geometry starts at "
+            "s = 160 m");
+  // The clothoid's end, (159.3647, 5.2727) by a midpoint sum, is 39.7163 m from its start.
+  EXPECT_EQ(error_of(plan_view_xml({line, geometry_xml(120, 120, 0, 0, 0, clothoid),
+                                    geometry_xml(120, end.x, end.y, end.hdg, 40, arc)},
+                                   160.0)),
+            "test.xodr: road 7: planView gap of 39.7163 m at s = 120 m: the geometry there starts "
+            "39.7163 m from where the previous one ends");
+}
+
+// Exporters round (centimetres) and split lines into pieces of almost no length (Town07 has 82
+// under 1 mm between two others): joins within 5 cm in s and position and 0.02 rad in heading
+// are a road, and so is a piece of 1e-10 m that joins its neighbours.
+TEST(Parser, PlanViewJoinsWithinTheTolerancesAreAccepted) {
+  EXPECT_EQ(error_of(plan_view_xml(
+                {geometry_xml(0, 0, 0, 0, 100), geometry_xml(100.04, 100, 0.04, 0.015, 99.96)})),
+            "");
+  EXPECT_EQ(error_of(plan_view_xml({geometry_xml(0, 0, 0, 0, 10), geometry_xml(10, 10, 0, 0, 1e-10),
+                                    geometry_xml(10 + 1e-10, 10 + 1e-10, 0, 0, 190 - 1e-10)})),
+            "");
+}
+
+// Every map the project ships or tests with passes the parser's checks.
+TEST(Parser, ShippedMapsLoad) {
+  int maps = 0;
+  for (const std::string& directory : {kRoads, std::string(ARAS_MAPS_DIR)}) {
+    for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+      if (entry.path().extension() != ".xodr") continue;
+      EXPECT_NO_THROW(load_opendrive(entry.path().string())) << entry.path();
+      ++maps;
+    }
+  }
+  EXPECT_GE(maps, 9);
+}
+
+// SUMO's netconvert links roads to junctions it does not write: such a link, and a junction's
+// connection to a road that does not exist, is left out with a warning and the map used.
+TEST(Parser, LinksThatLeadNowhereAreLeftOutWithAWarning) {
+  const std::string links =
+      "<link><predecessor elementType=\"junction\" elementId=\"1\"/><successor "
+      "elementType=\"road\" elementId=\"99\" contactPoint=\"start\"/></link>";
+  std::string xml = road_xml("<line/>", kOneLane, "length=\"100\" id=\"7\" junction=\"-1\"", links);
+  xml.insert(xml.find("</OpenDRIVE>"),
+             "<junction id=\"5\"><connection id=\"0\" incomingRoad=\"7\" connectingRoad=\"42\" "
+             "contactPoint=\"start\"><laneLink from=\"-1\" to=\"-1\"/></connection></junction>");
+  testing::internal::CaptureStderr();
+  const Map map = parse_opendrive(xml, "test.xodr");
+  const std::string warnings = testing::internal::GetCapturedStderr();
+  const Road& road = map.roads[0];
+  EXPECT_EQ(road.predecessor.element, RoadLink::Element::kNone);
+  EXPECT_EQ(road.successor.element, RoadLink::Element::kNone);
+  EXPECT_TRUE(map.junctions[0].connections.empty());
+  EXPECT_NE(warnings.find(": warning: test.xodr: road 7: predecessor junction '1' does not exist; "
+                          "the link is left out\n"),
+            std::string::npos)
+      << warnings;
+  EXPECT_NE(warnings.find(": warning: test.xodr: road 7: successor road '99' does not exist; the "
+                          "link is left out\n"),
+            std::string::npos)
+      << warnings;
+  EXPECT_NE(warnings.find(": warning: test.xodr: junction 5: connection 0: road '42' does not "
+                          "exist; the connection is left out\n"),
+            std::string::npos)
+      << warnings;
+  EXPECT_EQ(std::count(warnings.begin(), warnings.end(), '\n'), 3) << warnings;
+  RoadAheadOptions options;
+  options.length = 50.0;
+  options.step = 1.0;
+  EXPECT_TRUE(road_ahead(map, {&road, -1, 90.0}, options).dead_end) << "the road ends there";
 }
 
 TEST(Parser, SpeedUnitsAndRule) {

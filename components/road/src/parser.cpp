@@ -12,8 +12,10 @@
 #include <set>
 #include <sstream>
 
+#include "aras/road/geometry.hpp"
 #include "aras/road/map.hpp"
 #include "aras/runtime/files.hpp"
+#include "aras/runtime/log.hpp"
 
 namespace aras::road {
 
@@ -27,6 +29,13 @@ constexpr double kMaxCoefficient = 1e9;  // of any polynomial [m, 1, 1/m, 1/m^2]
 constexpr double kMaxLaneWidth = 100.0;  // [m]
 // Lane widths and the plan view's coverage of the road may be this far off: exporters round.
 constexpr double kTolerance = 0.01;  // [m]
+// Each plan-view geometry starts where the previous one ends (evaluated exactly): in s and in
+// position within kMaxJoinGap, in heading within kMaxJoinKink. What exporters leave is far below
+// (Town07: 1.01 mm and 1e-4 rad; the maliput paramPoly3 road: 0.0086 rad); a geometry cut short, a
+// clothoid set to length 0, leaves metres that the road ahead would bridge unseen. Geometries of
+// (almost) zero length are no gap: Town07 has 82 under 1 mm between two others, each joined.
+constexpr double kMaxJoinGap = 0.05;   // in s and in position [m]
+constexpr double kMaxJoinKink = 0.02;  // heading, a turn of 2 m along a 100 m radius [rad]
 
 // A number in an error message: "1e+300", "0.025", "100".
 std::string shown(double value) {
@@ -202,14 +211,42 @@ Geometry geometry(const Context& ctx, const pugi::xml_node& node) {
   return g;
 }
 
-// What the road's elements must agree on: the plan view covers [0, length], lane sections start
-// inside the road, and lane widths are neither negative nor implausible anywhere.
+// The plan view's geometry `next` starts where `previous` ends, in s, position and heading.
+void check_join(const Context& ctx, const Geometry& previous, const Geometry& next) {
+  const double end_s = previous.s + previous.length;
+  if (next.s > end_s + kMaxJoinGap) {
+    ctx.fail("planView gap of " + shown(next.s - end_s) + " m at s = " + shown(end_s) +
+             " m: the next geometry starts at s = " + shown(next.s) + " m");
+  }
+  if (next.s < end_s - kMaxJoinGap) {
+    ctx.fail("planView overlap of " + shown(end_s - next.s) + " m at s = " + shown(next.s) +
+             " m: the geometry there starts before the previous one ends at s = " + shown(end_s) +
+             " m");
+  }
+  const Pose end = geometry_pose(previous, previous.length);
+  const Pose start = geometry_pose(next, 0.0);
+  const double distance = std::hypot(start.x - end.x, start.y - end.y);
+  if (distance > kMaxJoinGap) {
+    ctx.fail("planView gap of " + shown(distance) + " m at s = " + shown(next.s) +
+             " m: the geometry there starts " + shown(distance) +
+             " m from where the previous one ends");
+  }
+  const double kink = std::abs(wrap_angle(start.hdg - end.hdg));
+  if (kink > kMaxJoinKink) {
+    ctx.fail("planView kink of " + shown(kink) + " rad at s = " + shown(next.s) +
+             " m: the geometry there starts in another direction than the previous one ends");
+  }
+}
+
+// What the road's elements must agree on: the plan view covers [0, length] without gaps, lane
+// sections start inside the road, and lane widths are neither negative nor implausible anywhere.
 void check_road(const Context& ctx, const Road& r) {
   for (std::size_t i = 0; i < r.plan_view.size(); ++i) {
     if (r.plan_view[i].s > r.length + kTolerance) {
       ctx.fail("planView geometry " + std::to_string(i) + ": starts at s = " +
                shown(r.plan_view[i].s) + ", beyond the road's length " + shown(r.length));
     }
+    if (i > 0) check_join(ctx, r.plan_view[i - 1], r.plan_view[i]);
   }
   const Geometry& first = r.plan_view.front();
   const Geometry& last = r.plan_view.back();
@@ -366,7 +403,10 @@ Junction junction(const Context& file, const pugi::xml_node& node) {
   return j;
 }
 
-void check_links(const Map& map, const std::string& origin) {
+// Duplicate ids and a road in a junction that does not exist are errors. A link that leads
+// nowhere is left out of the network with a warning, the road ending there: SUMO's netconvert
+// links roads to junctions that it does not write.
+void check_links(Map& map, const std::string& origin) {
   std::set<std::string> road_ids, junction_ids;
   for (const Road& r : map.roads) {
     if (!road_ids.insert(r.id).second) throw MapError(origin + ": road id " + r.id + " twice");
@@ -375,31 +415,38 @@ void check_links(const Map& map, const std::string& origin) {
     if (!junction_ids.insert(j.id).second)
       throw MapError(origin + ": junction id " + j.id + " twice");
   }
-  for (const Road& r : map.roads) {
+  for (Road& r : map.roads) {
     if (r.junction != "-1" && map.find_junction(r.junction) == nullptr) {
       throw MapError(origin + ": road " + r.id + ": junction '" + r.junction + "' does not exist");
     }
-    for (const auto* link : {&r.predecessor, &r.successor}) {
-      const char* which = link == &r.predecessor ? "predecessor" : "successor";
-      if (link->element == RoadLink::Element::kRoad && map.find_road(link->id) == nullptr) {
-        throw MapError(origin + ": road " + r.id + ": " + which + " road '" + link->id +
-                       "' does not exist");
+    for (RoadLink* link : {&r.predecessor, &r.successor}) {
+      if (link->element == RoadLink::Element::kNone) continue;
+      const bool to_road = link->element == RoadLink::Element::kRoad;
+      if (to_road ? map.find_road(link->id) != nullptr : map.find_junction(link->id) != nullptr) {
+        continue;
       }
-      if (link->element == RoadLink::Element::kJunction && map.find_junction(link->id) == nullptr) {
-        throw MapError(origin + ": road " + r.id + ": " + which + " junction '" + link->id +
-                       "' does not exist");
-      }
+      runtime::log(runtime::LogLevel::kWarning,
+                   origin + ": road " + r.id + ": " +
+                       (link == &r.predecessor ? "predecessor" : "successor") +
+                       (to_road ? " road '" : " junction '") + link->id +
+                       "' does not exist; the link is left out");
+      *link = RoadLink{};
     }
   }
-  for (const Junction& j : map.junctions) {
-    for (const Connection& c : j.connections) {
-      for (const std::string* id : {&c.incoming_road, &c.connecting_road}) {
-        if (map.find_road(*id) == nullptr) {
-          throw MapError(origin + ": junction " + j.id + ": connection " + c.id + ": road '" + *id +
-                         "' does not exist");
-        }
+  for (Junction& j : map.junctions) {
+    std::vector<Connection> kept;
+    for (Connection& c : j.connections) {
+      const bool incoming_exists = map.find_road(c.incoming_road) != nullptr;
+      if (incoming_exists && map.find_road(c.connecting_road) != nullptr) {
+        kept.push_back(std::move(c));
+        continue;
       }
+      runtime::log(runtime::LogLevel::kWarning,
+                   origin + ": junction " + j.id + ": connection " + c.id + ": road '" +
+                       (incoming_exists ? c.connecting_road : c.incoming_road) +
+                       "' does not exist; the connection is left out");
     }
+    j.connections = std::move(kept);
   }
 }
 
