@@ -16,13 +16,22 @@ min_display_time: 1.0
 silent_after: 0.25
 # The functions on this vehicle's bus; a silent one counts as unavailable, by name.
 # `show_unavailable`: its UNAVAILABLE shows the "system unavailable" icon when nothing warns.
+# `risk: {low, high}`: while the function is shown CAUTIONARY, its risk index (aras/warning) moves
+# each intensity linearly from the setup's cautionary value (risk at or below `low`) to its
+# imminent one (at or above `high`), so that the haptic throttle resists more as the risk grows
+# [%] 0-100, low < high. Without it, and while CAUTIONARY is only held for min_display_time after
+# the function dropped below it, CAUTIONARY drives the cautionary intensities (Table 1's step).
+# The curve warning's risk index is initial jerk / -8 m/s^3 and the collision warning's required
+# deceleration / 8 m/s^2: 37.5 % at their CAUTIONARY thresholds (-3 m/s^3, 3 m/s^2), 62.5 % at
+# IMMINENT's (-5 m/s^3, 5 m/s^2). The speed alert's risk index is 0 % at both its thresholds (its
+# overspeed past what its rules permit, over 20 km/h): no range.
 functions:
-  curve_warning: {show_unavailable: true}
+  curve_warning: {show_unavailable: true, risk: {low: 37.5, high: 62.5}}  # [%]
   speed_alert: {show_unavailable: false}
-  frontal_collision_warning: {show_unavailable: false}
+  frontal_collision_warning: {show_unavailable: false, risk: {low: 37.5, high: 62.5}}  # [%]
 
 # The paper's Table 1, and "off". Each level: `colour` (none | orange | red), `blink`, and the
-# intensities 0-1 of `throttle_haptic`, `glove_vibration` and `helmet_vibration` (optional, 0).
+# intensities [-] 0-1 of `throttle_haptic`, `glove_vibration` and `helmet_vibration` (optional, 0).
 setup: effective            # acceptance | effective | off
 setups:
   acceptance:               # for acceptance: the haptic throttle, a constant icon

@@ -1,10 +1,12 @@
 // The HMI manager's rules on the shipped configuration: arbitration by level then function,
-// the setups of Table 1, the minimum display time, silence as unavailability by name.
+// the setups of Table 1, intensities by risk index, the minimum display time, silence as
+// unavailability by name.
 #include "aras/hmi/hmi_manager.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,7 +33,50 @@ HmiOptions shipped(const std::string& setup = "effective") {
 }
 
 FunctionWarning warning(ArasFunction f, WarningLevel level, const std::string& reason = "") {
-  return {f, level, reason};
+  return {f, level, 0.0, reason};
+}
+
+// A curve warning at `level` with risk index `risk` [%].
+FunctionWarning curve(WarningLevel level, double risk) {
+  return {ArasFunction::kCurveWarning, level, risk, ""};
+}
+
+// The configuration's error message, or "" when it loads.
+std::string config_error(const std::string& yaml) {
+  try {
+    const auto config = runtime::ConfigNode::from_string(yaml, "hmi.yaml");
+    load_hmi_options(config, kDeadline);
+    config.finish();
+  } catch (const runtime::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A file whose setup drives every device at both levels, each between its own ends.
+const std::string kEveryDevice =
+    "rate: 10\ncheck_rate: 100\nmin_display_time: 1\nsilent_after: 0.25\nsetup: all\n"
+    "setups: {all: {cautionary: {colour: orange, throttle_haptic: 0.2, glove_vibration: 0.3, "
+    "helmet_vibration: 0.1}, imminent: {colour: red, blink: true, throttle_haptic: 0.8, "
+    "glove_vibration: 0.9, helmet_vibration: 0.5}}}\n";
+
+// kEveryDevice with the curve warning's risk range from 40 to 60 % and the speed alert without.
+HmiOptions every_device() {
+  const auto config = runtime::ConfigNode::from_string(
+      kEveryDevice + "functions: {curve_warning: {risk: {low: 40, high: 60}}, speed_alert: {}}\n",
+      "hmi.yaml");
+  HmiOptions o = load_hmi_options(config, kDeadline);
+  config.finish();
+  return o;
+}
+
+// The shown devices after a curve warning at `level` and `risk` [%] at `now` [s], the speed
+// alert quiet.
+DeviceAction devices_at(HmiManager& m, double now, WarningLevel level, double risk) {
+  m.on_warning(now, curve(level, risk));
+  m.on_warning(now, warning(ArasFunction::kSpeedAlert, WarningLevel::kNone));
+  m.update(now);
+  return m.command().devices;
 }
 
 // Every expected function speaking at `now` with NONE, except those given.
@@ -97,6 +142,164 @@ TEST(HmiManager, OffSetupChoosesAndPublishesButDrivesNoDevice) {
   EXPECT_EQ(m.command().icon, Icon::kOff);
   EXPECT_EQ(m.command().devices.colour, Colour::kNone);
   EXPECT_EQ(m.command().devices.throttle_haptic + m.command().devices.glove_vibration, 0.0);
+  m.on_warning(2.0, curve(WarningLevel::kCautionary, 60.0));
+  m.update(2.0);
+  EXPECT_EQ(m.command().level, WarningLevel::kCautionary);
+  const DeviceAction& d = m.command().devices;
+  EXPECT_EQ(d.throttle_haptic + d.glove_vibration + d.helmet_vibration, 0.0)
+      << "no device whatever the risk";
+}
+
+TEST(HmiManager, ShippedFileRampsTheCurveAndCollisionWarningsBetweenTheirThresholdsRisks) {
+  const HmiOptions o = shipped();
+  const auto range = [&](ArasFunction f) { return o.functions[static_cast<std::size_t>(f)].risk; };
+  for (const ArasFunction f :
+       {ArasFunction::kCurveWarning, ArasFunction::kFrontalCollisionWarning}) {
+    ASSERT_TRUE(range(f).has_value()) << to_string(f);
+    // The risk index at CAUTIONARY's -3 m/s^3 (3 m/s^2) and IMMINENT's -5 (5), of a full 8.
+    EXPECT_DOUBLE_EQ(range(f)->low, 37.5) << to_string(f);
+    EXPECT_DOUBLE_EQ(range(f)->high, 62.5) << to_string(f);
+  }
+  EXPECT_FALSE(range(ArasFunction::kSpeedAlert).has_value()) << "0 % at both its thresholds";
+  // Table 1's levels stay the ends.
+  EXPECT_DOUBLE_EQ(o.setup.cautionary.glove_vibration, 0.4);
+  EXPECT_DOUBLE_EQ(o.setup.imminent.glove_vibration, 1.0);
+  const HmiOptions acceptance = shipped("acceptance");
+  EXPECT_DOUBLE_EQ(acceptance.setup.cautionary.throttle_haptic, 0.4);
+  EXPECT_DOUBLE_EQ(acceptance.setup.imminent.throttle_haptic, 1.0);
+}
+
+TEST(HmiManager, ShippedEffectiveGloveIsHalfWayAtHalfTheCurveWarningsRange) {
+  HmiManager m(shipped());
+  all_quiet(m, 0.0);
+  m.on_warning(0.0, curve(WarningLevel::kCautionary, 50.0));
+  m.update(0.0);
+  EXPECT_DOUBLE_EQ(m.command().devices.glove_vibration, 0.7) << "0.4 + (1.0 - 0.4) / 2";
+  EXPECT_EQ(m.command().devices.throttle_haptic, 0.0) << "0 at both ends";
+}
+
+TEST(HmiManager, CautionaryIntensitiesAreTheLowEndAtOrBelowTheRangesLow) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  double now = 0.0;
+  for (const double risk : {0.0, 20.0, 39.9, 40.0}) {
+    const DeviceAction d = devices_at(m, now += 0.1, WarningLevel::kCautionary, risk);
+    EXPECT_DOUBLE_EQ(d.throttle_haptic, s.cautionary.throttle_haptic) << risk;
+    EXPECT_DOUBLE_EQ(d.glove_vibration, s.cautionary.glove_vibration) << risk;
+    EXPECT_DOUBLE_EQ(d.helmet_vibration, s.cautionary.helmet_vibration) << risk;
+  }
+}
+
+TEST(HmiManager, CautionaryIntensitiesAreTheHighEndAtOrAboveTheRangesHigh) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  double now = 0.0;
+  for (const double risk : {60.0, 60.1, 80.0, 100.0, 150.0}) {
+    const DeviceAction d = devices_at(m, now += 0.1, WarningLevel::kCautionary, risk);
+    EXPECT_DOUBLE_EQ(d.throttle_haptic, s.imminent.throttle_haptic) << risk;
+    EXPECT_DOUBLE_EQ(d.glove_vibration, s.imminent.glove_vibration) << risk;
+    EXPECT_DOUBLE_EQ(d.helmet_vibration, s.imminent.helmet_vibration) << risk;
+    EXPECT_EQ(d.colour, Colour::kOrange) << "the colour and blink are the level's";
+    EXPECT_FALSE(d.blink);
+  }
+}
+
+TEST(HmiManager, CautionaryIntensitiesRiseLinearlyWithTheRiskInsideTheRange) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  const auto expected = [](double low, double high, double risk) {
+    return low + (high - low) * (risk - 40.0) / 20.0;
+  };
+  double now = 0.0;
+  DeviceAction before = devices_at(m, now, WarningLevel::kCautionary, 40.0);
+  for (double risk = 41.0; risk < 60.0; risk += 1.0) {
+    m.on_warning(now += 0.1, curve(WarningLevel::kCautionary, risk));
+    m.on_warning(now, warning(ArasFunction::kSpeedAlert, WarningLevel::kNone));
+    EXPECT_TRUE(m.update(now)) << "a changed intensity is a changed command, published at once";
+    const DeviceAction& d = m.command().devices;
+    EXPECT_NEAR(d.throttle_haptic,
+                expected(s.cautionary.throttle_haptic, s.imminent.throttle_haptic, risk), 1e-12);
+    EXPECT_NEAR(d.glove_vibration,
+                expected(s.cautionary.glove_vibration, s.imminent.glove_vibration, risk), 1e-12);
+    EXPECT_NEAR(d.helmet_vibration,
+                expected(s.cautionary.helmet_vibration, s.imminent.helmet_vibration, risk), 1e-12);
+    EXPECT_GT(d.throttle_haptic, before.throttle_haptic) << risk;
+    EXPECT_GT(d.glove_vibration, before.glove_vibration) << risk;
+    EXPECT_GT(d.helmet_vibration, before.helmet_vibration) << risk;
+    before = d;
+  }
+}
+
+TEST(HmiManager, ImminentDrivesTheImminentIntensitiesWhateverTheRisk) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  double now = 0.0;
+  for (const double risk : {0.0, 50.0, 100.0}) {
+    const DeviceAction d = devices_at(m, now += 0.1, WarningLevel::kImminent, risk);
+    EXPECT_DOUBLE_EQ(d.throttle_haptic, s.imminent.throttle_haptic) << risk;
+    EXPECT_DOUBLE_EQ(d.glove_vibration, s.imminent.glove_vibration) << risk;
+    EXPECT_DOUBLE_EQ(d.helmet_vibration, s.imminent.helmet_vibration) << risk;
+    EXPECT_EQ(d.colour, Colour::kRed);
+    EXPECT_TRUE(d.blink);
+  }
+}
+
+TEST(HmiManager, AFunctionWithoutARangeKeepsTheStepLevels) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  m.on_warning(0.0, curve(WarningLevel::kNone, 0.0));
+  m.on_warning(0.0, {ArasFunction::kSpeedAlert, WarningLevel::kCautionary, 90.0, ""});
+  m.update(0.0);
+  ASSERT_EQ(m.command().function, ArasFunction::kSpeedAlert);
+  EXPECT_DOUBLE_EQ(m.command().devices.throttle_haptic, s.cautionary.throttle_haptic);
+  EXPECT_DOUBLE_EQ(m.command().devices.glove_vibration, s.cautionary.glove_vibration);
+  EXPECT_DOUBLE_EQ(m.command().devices.helmet_vibration, s.cautionary.helmet_vibration);
+}
+
+TEST(HmiManager, ACautionaryHeldAfterItsFunctionDroppedIsAtTheLowEnd) {
+  HmiManager m(every_device());
+  const HmiSetup& s = m.options().setup;
+  EXPECT_DOUBLE_EQ(devices_at(m, 0.0, WarningLevel::kCautionary, 55.0).glove_vibration, 0.75);
+  // The function clears with its risk still high (nothing to slow down for): the icon is held,
+  // the intensities go back to the level's own.
+  const DeviceAction held = devices_at(m, 0.2, WarningLevel::kNone, 55.0);
+  EXPECT_EQ(m.command().level, WarningLevel::kCautionary) << "held for min_display_time";
+  EXPECT_DOUBLE_EQ(held.throttle_haptic, s.cautionary.throttle_haptic);
+  EXPECT_DOUBLE_EQ(held.glove_vibration, s.cautionary.glove_vibration);
+  EXPECT_DOUBLE_EQ(held.helmet_vibration, s.cautionary.helmet_vibration);
+  EXPECT_EQ(held.colour, Colour::kOrange);
+  // Back at CAUTIONARY: its risk drives again.
+  EXPECT_DOUBLE_EQ(devices_at(m, 0.3, WarningLevel::kCautionary, 55.0).glove_vibration, 0.75);
+  // Silent, so its last risk is stale: the held level's own intensities.
+  m.on_warning(0.6, warning(ArasFunction::kSpeedAlert, WarningLevel::kNone));
+  m.update(0.6);
+  EXPECT_EQ(m.command().level, WarningLevel::kCautionary);
+  EXPECT_EQ(m.command().unavailable, std::vector<ArasFunction>{ArasFunction::kCurveWarning});
+  EXPECT_DOUBLE_EQ(m.command().devices.glove_vibration, s.cautionary.glove_vibration);
+}
+
+TEST(HmiManager, ARiskIndexThatIsNotANumberCountsAsTheLowEnd) {
+  HmiManager m(every_device());
+  const DeviceAction d =
+      devices_at(m, 0.0, WarningLevel::kCautionary, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_DOUBLE_EQ(d.glove_vibration, m.options().setup.cautionary.glove_vibration);
+}
+
+TEST(HmiManager, ABadRiskRangeIsRefusedWithFileAndKey) {
+  const auto with_risk = [](const std::string& risk) {
+    return config_error(kEveryDevice + "functions: {curve_warning: {risk: " + risk + "}}\n");
+  };
+  const std::string key = "hmi.yaml: functions.curve_warning.risk";
+  EXPECT_EQ(with_risk("{low: 40, high: 60}"), "");
+  EXPECT_EQ(with_risk("{low: 60, high: 40}"), key + ".high: must be above low");
+  EXPECT_EQ(with_risk("{low: 50, high: 50}"), key + ".high: must be above low");
+  EXPECT_EQ(with_risk("{low: -1, high: 60}").rfind(key + ".low: ", 0), 0u);
+  EXPECT_EQ(with_risk("{low: 40, high: 101}").rfind(key + ".high: ", 0), 0u);
+  EXPECT_EQ(with_risk("{low: 40}").rfind(key + ".high: ", 0), 0u);
+  EXPECT_EQ(with_risk("[37.5, 62.5]").rfind(key + ": ", 0), 0u);
+  EXPECT_EQ(with_risk("{low: 40, high: 60, top: 80}"), key + ".top: unknown key");
+  EXPECT_EQ(config_error(kEveryDevice + "functions: {curve_warning: {risks: {}}}\n"),
+            "hmi.yaml: functions.curve_warning.risks: unknown key");
 }
 
 TEST(HmiManager, BadConfigurationIsNamed) {

@@ -29,6 +29,7 @@ bool to_core(const msg::Warning& m, FunctionWarning& out) {
     return false;
   out.function = static_cast<ArasFunction>(function);
   out.level = aras::warning::from_idl(m.level());
+  out.risk_index = m.risk_index();
   out.reason = m.reason();
   return true;
 }

@@ -70,6 +70,15 @@ bool operator==(const DeviceAction& a, const DeviceAction& b) {
          a.glove_vibration == b.glove_vibration && a.helmet_vibration == b.helmet_vibration;
 }
 
+// `from`'s colour and blink, with its intensities `fraction` (0..1) of the way to `to`'s.
+DeviceAction toward(const DeviceAction& from, const DeviceAction& to, double fraction) {
+  DeviceAction a = from;
+  a.throttle_haptic += fraction * (to.throttle_haptic - from.throttle_haptic);
+  a.glove_vibration += fraction * (to.glove_vibration - from.glove_vibration);
+  a.helmet_vibration += fraction * (to.helmet_vibration - from.helmet_vibration);
+  return a;
+}
+
 bool same(const HmiCommand& a, const HmiCommand& b) {
   return a.function == b.function && a.level == b.level && a.active == b.active &&
          a.unavailable == b.unavailable && a.reason == b.reason && a.icon == b.icon &&
@@ -134,6 +143,7 @@ HmiManager::HmiManager(const HmiOptions& options) : options_(options) {
 void HmiManager::on_warning(double now, const FunctionWarning& warning) {
   FunctionState& f = functions_[index(warning.function)];
   f.level = warning.level;
+  f.risk_index = warning.risk_index;
   f.reason = warning.reason;
   f.last_seen = now;
 }
@@ -204,13 +214,23 @@ bool HmiManager::update(double now) {
     c.reason.clear();
   else
     reason_of(shown_function_, now, c.reason);
-  drive_devices();
+  drive_devices(levels[index(shown_function_)]);
   const bool changed = first_update_ || !same(command_, previous_);
   first_update_ = false;
   return changed;
 }
 
-void HmiManager::drive_devices() {
+double HmiManager::risk_fraction(WarningLevel function_level) const {
+  const std::optional<RiskRange>& range = options_.functions[index(command_.function)].risk;
+  // Held above its function's level (the minimum display time), the level shown has no risk of
+  // its own: a function that has cleared must not push harder meanwhile.
+  if (!range || function_level != command_.level) return 0.0;
+  const double fraction =
+      (functions_[index(command_.function)].risk_index - range->low) / (range->high - range->low);
+  return fraction > 0.0 ? std::min(fraction, 1.0) : 0.0;  // a NaN risk: the low end
+}
+
+void HmiManager::drive_devices(WarningLevel function_level) {
   HmiCommand& c = command_;
   c.devices = DeviceAction{};
   c.icon = Icon::kOff;
@@ -224,7 +244,8 @@ void HmiManager::drive_devices() {
       return;
     case WarningLevel::kCautionary:
       c.icon = icon_of(c.function);
-      c.devices = options_.setup.cautionary;
+      c.devices =
+          toward(options_.setup.cautionary, options_.setup.imminent, risk_fraction(function_level));
       return;
     case WarningLevel::kImminent:
       c.icon = icon_of(c.function);

@@ -1,3 +1,4 @@
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,17 @@ DeviceAction load_action(const runtime::ConfigNode& c) {
   a.glove_vibration = c.number_or("glove_vibration", 0.0, 0.0, 1.0);
   a.helmet_vibration = c.number_or("helmet_vibration", 0.0, 0.0, 1.0);
   return a;
+}
+
+// Both ends by name, so that each is range-checked and a bad one reported by its key.
+std::optional<RiskRange> load_risk_range(const runtime::ConfigNode& function) {
+  if (!function.has("risk")) return std::nullopt;
+  const runtime::ConfigNode c = function.child("risk");
+  RiskRange r;
+  r.low = c.number("low", 0.0, 100.0);
+  r.high = c.number("high", 0.0, 100.0);
+  if (r.high <= r.low) throw runtime::ConfigError(c.where("high") + ": must be above low");
+  return r;
 }
 
 HmiSetup load_setup(const runtime::ConfigNode& c, const std::string& name) {
@@ -47,8 +59,10 @@ HmiOptions load_hmi_options(const runtime::ConfigNode& config, double deadline) 
                                  "frontal_collision_warning, intersection_support, "
                                  "lane_change_support)");
     }
+    const runtime::ConfigNode function = functions.child(key);
     o.functions[i].expected = true;
-    o.functions[i].show_unavailable = functions.child(key).flag_or("show_unavailable", false);
+    o.functions[i].show_unavailable = function.flag_or("show_unavailable", false);
+    o.functions[i].risk = load_risk_range(function);
   }
 
   const runtime::ConfigNode setups = config.child("setups");

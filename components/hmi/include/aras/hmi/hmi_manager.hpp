@@ -1,15 +1,18 @@
 // The HMI manager: the paper's action layer. Every ARAS function publishes its own warning; the
 // manager chooses the one the rider is shown and drives the devices for it (the display's icon,
 // the haptic throttle, the vibrating glove and helmet) as the configured setup of the paper's
-// Table 1 says. Arbitration: IMMINENT over CAUTIONARY, and at equal level frontal collision over
-// curve warning over speed alert; when nothing warns and an announced function (the curve
-// warning) cannot judge, the "system unavailable" icon. A function that goes silent counts as
-// unavailable, by name. What is shown stays at least a minimum time, so that an icon never
-// flickers, but anything more urgent replaces it at once. No DDS: the node converts samples to
-// these structs and publishes the command when update() says it changed.
+// Table 1 says, CAUTIONARY's intensities rising with the function's risk index where a range is
+// configured (the paper's throttle resists more as the risk grows). Arbitration: IMMINENT over
+// CAUTIONARY, and at equal level frontal collision over curve warning over speed alert; when
+// nothing warns and an announced function (the curve warning) cannot judge, the "system
+// unavailable" icon. A function that goes silent counts as unavailable, by name. What is shown
+// stays at least a minimum time, so that an icon never flickers, but anything more urgent replaces
+// it at once. No DDS: the node converts samples to these structs and publishes the command when
+// update() says it changed.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,10 +61,19 @@ struct HmiSetup {
   DeviceAction imminent;
 };
 
+// The span of a function's risk index over which its CAUTIONARY intensities rise from the setup's
+// cautionary ones to its imminent ones, Table 1's two levels staying the end points.
+struct RiskRange {
+  double low = 0.0;     // at or below: the cautionary intensities [%] 0..100
+  double high = 100.0;  // at or above: the imminent intensities [%] above low, up to 100
+};
+
 struct FunctionOptions {
   bool expected = false;  // on this vehicle's bus: its silence makes it unavailable [-]
   // Its UNAVAILABLE shows the "system unavailable" icon when nothing warns (the curve warning)
   bool show_unavailable = false;
+  // Without one its CAUTIONARY drives the cautionary intensities whatever its risk index
+  std::optional<RiskRange> risk;
 };
 
 struct HmiOptions {
@@ -86,7 +98,8 @@ HmiOptions load_hmi_options(const runtime::ConfigNode& config, double deadline);
 struct FunctionWarning {
   ArasFunction function = ArasFunction::kCurveWarning;
   WarningLevel level = WarningLevel::kNone;
-  std::string reason;  // why UNAVAILABLE, or what raised the level [-]
+  double risk_index = 0.0;  // the function's risk measure, 0 (none) to 100 [%]
+  std::string reason;       // why UNAVAILABLE, or what raised the level [-]
 };
 
 // What the devices do now (aras/hmi/command).
@@ -97,7 +110,7 @@ struct HmiCommand {
   std::vector<ArasFunction> unavailable;     // UNAVAILABLE or silent, in enum order [-]
   std::string reason;                        // the shown function's, or its silence [-]
   Icon icon = Icon::kOff;
-  DeviceAction devices;
+  DeviceAction devices;  // the setup's for the level shown, at CAUTIONARY by the risk index too
 };
 
 class HmiManager {
@@ -114,6 +127,7 @@ class HmiManager {
  private:
   struct FunctionState {
     WarningLevel level = WarningLevel::kNone;
+    double risk_index = 0.0;  // [%]
     std::string reason;
     double last_seen = -1.0;  // -1: never [s]
   };
@@ -121,7 +135,10 @@ class HmiManager {
   WarningLevel level_of(ArasFunction f, double now) const;
   // The reason for `f`'s level at `now`, into `out`.
   void reason_of(ArasFunction f, double now, std::string& out) const;
-  void drive_devices();
+  // How far the shown function's risk index has come across its RiskRange, 0..1, given the level
+  // that function is at now.
+  double risk_fraction(WarningLevel function_level) const;
+  void drive_devices(WarningLevel function_level);
 
   HmiOptions options_;
   std::array<FunctionState, kFunctionCount> functions_{};
