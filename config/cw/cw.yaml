@@ -23,6 +23,12 @@ planner:
   min_horizon: 250.0        # [m]
   horizon_time: 8.0         # [s]
   max_step_time: 0.1        # [s]
+  # The delayed-response preview: the manoeuvre's first response_time keeps the rider's present
+  # longitudinal acceleration, as a rider does until it has been warned and has reacted (the
+  # paper's Fig. 10: about 1 s). The warning asks whether the rider can still ride the road
+  # ahead comfortably when it starts acting only then. 0: the paper's preview, acting at once
+  # [s] 0-3.
+  response_time: 1.0
   # The plan ends steady on the lane's mean curvature over this much travel before its end (a
   # jump in curvature there must not ask for a jump in roll) [s].
   terminal_curvature_time: 1.0
@@ -72,14 +78,14 @@ friction:
 # README.md, "Curve Warning". The distance to the next curve is the road ahead's (what counts as a
 # curve: road/road.yaml, ahead.curve_curvature).
 warning:
-  jerk_window: 0.3          # initial jerk = mean over the plan's first [s]
+  jerk_window: 0.3          # initial jerk = mean over this long from the plan's response time [s]
   cautionary_jerk: -3.0     # [m/s^3]
   imminent_jerk: -5.0       # [m/s^3]
   hysteresis: 1.0           # a level clears this far above its threshold [m/s^3]
   hold_time: 0.5            # a raised level lasts at least [s]
-  # IMMINENT when the plan must leave the envelope by more than the measured state already does
-  # (envelope units), between excess_recovery_time and excess_horizon into the plan: what the
-  # rider must change, not where the rider is.
+  # IMMINENT when the plan must leave the envelope by more than the state held to its response
+  # time already does (envelope units), between excess_recovery_time and excess_horizon after
+  # that response: what the rider must change, not where the rider is.
   imminent_excess: 0.05     # [-]
   excess_recovery_time: 0.5 # [s]
   excess_horizon: 3.0       # [s]
@@ -87,7 +93,10 @@ warning:
   # lane limits, anywhere in the plan past excess_recovery_time [-], [m].
   imminent_adherence: 0.02
   imminent_lane_excess: 0.1
-  recommendation_time: 0.5  # recommended acceleration = plan a_x this far ahead [s]
+  recommendation_time: 0.5  # recommended acceleration = plan a_x this long after the response [s]
+  # The jerk warns only when the plan slows the rider below its present speed by more than this
+  # after the response: a plan that only eases the throttle has nothing to slow for [m/s] 0-10.
+  min_slowing: 0.5
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
   unavailable_after: 1.0    # no converged plan for this long: UNAVAILABLE [s]
   stale_plan_fraction: 0.5  # ridden past this much of the last converged plan: UNAVAILABLE [-]

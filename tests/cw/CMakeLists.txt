@@ -71,3 +71,11 @@ gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 # Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
 gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
+
+# In time on every kind of curve entry, by the evaluation's definition of the braking point.
+add_executable(cw_lead_time_tests lead_time_test.cpp)
+target_link_libraries(cw_lead_time_tests PRIVATE aras_cw_core aras_eval_core GTest::gtest_main)
+target_compile_definitions(cw_lead_time_tests PRIVATE
+  ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
+target_link_libraries(cw_lead_time_tests PRIVATE aras_warnings)
+gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

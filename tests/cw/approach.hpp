@@ -3,6 +3,7 @@
 // the benchmark to replay an approach exactly as the node plans it (warm-started, in order).
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -22,7 +23,11 @@ struct ApproachStep {
 
 enum class Rider {
   kHoldsAcceleration,  // keeps the initial acceleration (0: constant speed)
-  kFollowsPreview,     // moves along the current plan, across the lane as it does
+  // Slows as the preview asks: along the lane, at the hardest constant deceleration that the
+  // plan's speeds (from its response time on) ask of it, holding its speed when they ask for
+  // none lower; a rider already slowing enough, as the paper's rider who has seen the curve. A plan
+  // without a response time (the paper's preview) is followed whole, across the lane as it goes.
+  kFollowsPreview,
 };
 
 // Plans every `period` from s_start until s_end; `switch_to_preview` (if set) decides, from the
@@ -59,7 +64,20 @@ inline std::vector<ApproachStep> ride(
       rider = Rider::kFollowsPreview;
     }
 
-    on_plan = rider == Rider::kFollowsPreview && step.plan.status != PlanStatus::kFailed;
+    const bool follows = rider == Rider::kFollowsPreview && step.plan.status != PlanStatus::kFailed;
+    on_plan = follows && step.plan.response_time <= 0.0;
+    if (follows && !on_plan) {
+      // The hardest constant deceleration that the plan's speeds from its response on ask.
+      const auto& p = step.plan;
+      double braking = 0.0;
+      for (std::size_t k = 1; k < p.size(); ++k) {
+        const double distance = p.s[k] - p.s.front();
+        if (p.t[k] < p.response_time || p.u[k] >= state.speed || distance <= 0.0) continue;
+        braking =
+            std::max(braking, (state.speed * state.speed - p.u[k] * p.u[k]) / (2.0 * distance));
+      }
+      state.accel_x = -braking;
+    }
     if (on_plan) {
       // Where the plan is `period` from now: its whole state, the path across the lane too.
       const auto& p = step.plan;

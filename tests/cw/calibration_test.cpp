@@ -1,12 +1,12 @@
 // The Fig. 7 calibration across the curves riders meet, 15-36 m/s and radii 30-200 m, with and
-// without a 40 m entry clothoid. The initial jerk warns when braking must begin now, so when the
-// warning comes depends on how much slowing the curve asks for and how gently it begins: without
-// a clothoid, 2.7-3.7 s before the arc for riders 1.5-1.9 times too fast; an entry clothoid lets
-// the plan brake into it, and the warning comes 1.7-3.5 s before the clothoid. Checked here: a
-// rider 1.5 times too fast (from 20 m/s) is first warned 1.5-4.5 s before the curve's geometric
-// start, any rider 30 % too fast at least 0.3 s before it, a rider at a speed the curve allows
-// (95 % of its comfortable speed) or following the preview never. The times are printed; the
-// README lists them.
+// without a 40 m entry clothoid. The initial jerk of the delayed-response preview warns when
+// braking must begin a response time from now, so when the warning comes depends on how much
+// slowing the curve asks for and how gently it begins (an entry clothoid lets the plan brake into
+// it). Checked here: a rider 1.5 times too fast (from 20 m/s) is first warned 2.5-5.5 s before
+// the curve's geometric start, any rider 30 % too fast at least 1 s before it, a rider at a speed
+// the curve allows (95 % of its comfortable speed) or following the safe-optimal manoeuvre never.
+// The times are printed; the README lists them. (In time by the evaluation's definitions, the
+// last comfortable braking point: lead_time_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,6 +30,10 @@ struct Approach {
   double speed;       // held [m/s]
   double radius;      // of the arc [m]
   double transition;  // entry (and exit) clothoid, 0 none [m]
+  // The plan rides the short arc across the lane's width (outside-inside-outside) at the held
+  // speed, inside the envelope: no slowing asked, no warning, though the lane centre's
+  // curvature is beyond it (36 m/s into 60 m of 200 m radius entered straight) [-].
+  bool across_lane = false;
 };
 
 void PrintTo(const Approach& a, std::ostream* os) {
@@ -50,7 +54,7 @@ struct Outcome {
 class Calibration : public ::testing::TestWithParam<Approach> {
  protected:
   Outcome ride(const Approach& a, Rider rider) {
-    const double start = 5.0 * a.speed;  // 5 s before the curve: no case is warned earlier
+    const double start = 7.0 * a.speed;  // 7 s before the curve: no case is warned earlier
     SyntheticRoad road;
     road.curves.push_back(Curve{start, a.radius, 60.0, a.transition});
     planner_.reset();
@@ -98,16 +102,16 @@ TEST_P(Calibration, TooFastIsWarnedInTimeAndThePreviewFollowerNever) {
   }
   std::printf(", preview follower %s\n", following.follower_warned ? "WARNED" : "not warned");
   EXPECT_FALSE(following.follower_warned);
-  // The ride starts 5 s before the curve: a warning at the first plans would be a censored time.
-  EXPECT_LT(holding.first_warning_time, 4.8);
+  // The ride starts 7 s before the curve: a warning at the first plans would be a censored time.
+  EXPECT_LT(holding.first_warning_time, 6.8);
   const double excess = a.speed / comfortable;
-  if (excess <= 0.95) {
-    EXPECT_LT(holding.first_warning_time, 0.0) << "a speed the curve allows was warned";
+  if (excess <= 0.95 || a.across_lane) {
+    EXPECT_LT(holding.first_warning_time, 0.0) << "a speed the road allows was warned";
   } else if (excess >= 1.5 && a.speed >= 20.0) {
-    EXPECT_GE(holding.first_warning_time, 1.5);
-    EXPECT_LE(holding.first_warning_time, 4.5);
+    EXPECT_GE(holding.first_warning_time, 2.5);
+    EXPECT_LE(holding.first_warning_time, 5.5);
   } else if (excess >= 1.3) {
-    EXPECT_GE(holding.first_warning_time, 0.3);
+    EXPECT_GE(holding.first_warning_time, 1.0);
   }
 }
 
@@ -117,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Approach{22, 50, 40}, Approach{25, 50, 0}, Approach{25, 50, 40},
                       Approach{29, 60, 0}, Approach{29, 60, 40}, Approach{29, 120, 0},
                       Approach{29, 120, 40}, Approach{36, 120, 0}, Approach{36, 120, 40},
-                      Approach{36, 200, 0}, Approach{36, 200, 40}, Approach{22, 200, 0},
+                      Approach{36, 200, 0, true}, Approach{36, 200, 40}, Approach{22, 200, 0},
                       Approach{22, 200, 40}, Approach{15, 60, 0}, Approach{15, 60, 40}),
     [](const auto& param_info) {
       const Approach& a = param_info.param;

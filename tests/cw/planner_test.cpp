@@ -35,9 +35,12 @@ using vehicle::VehicleParameters;
 // on its own (its plans are not Ipopt's fallback).
 class Planner : public ::testing::TestWithParam<OcpSolverKind> {
  protected:
+  // The paper's preview, acting at once: these tests judge the OCP and its solvers; the
+  // delayed response has its own (ResponseTimeKeepsThePresentAcceleration).
   static CwOptions with_solver(OcpSolverKind solver) {
     CwOptions options = testing::untimed_options();
     options.planner.solver = solver;
+    options.planner.response_time = 0.0;
     return options;
   }
   // A converged plan of the solver under test.
@@ -164,6 +167,35 @@ TEST_P(Planner, PlanSatisfiesDynamicsFrictionEnvelopeAndLane) {
   for (const double s : {10.0, 20.0, 40.0}) {
     expect_plan_is_consistent(planner_.plan(cruising(21.0, -1.0), road.ahead(s)), options_);
   }
+}
+
+// The delayed-response preview: for its first response_time the plan keeps the present
+// acceleration (no jerk), then plans as the paper's does; a braking rider's hold stops at a
+// quarter of its stopping distance.
+TEST_P(Planner, ResponseTimeKeepsThePresentAcceleration) {
+  options_.planner.response_time = 1.0;
+  PreviewPlanner planner{options_.planner, options_.vehicle, options_.rider, options_.friction};
+  SyntheticRoad road;
+  road.curves.push_back(Curve{150.0, 60.0, 80.0, 25.0});
+  for (const double accel : {0.5, 0.0, -1.0}) {
+    planner.reset();
+    const auto& plan = planner.plan(cruising(22.0, accel), road.ahead(0.0));
+    ASSERT_EQ(plan.status, PlanStatus::kOk) << accel;
+    expect_own(plan);
+    EXPECT_NEAR(plan.response_time, 1.0, 0.01) << accel;
+    const double hold = 22.0 + 0.5 * accel;  // travelled in 1 s [m]
+    for (std::size_t k = 0; k < plan.size() && plan.s[k] < hold - 1e-6; ++k) {
+      EXPECT_EQ(plan.j_x[k], 0.0) << "node " << k << ", a_x " << accel;
+      EXPECT_NEAR(plan.a_x[k], accel, 1e-6) << "node " << k;
+    }
+    EXPECT_LT(plan.u.back(), 22.0) << "and then it slows for the curve";
+  }
+  planner.reset();
+  const auto& braking = planner.plan(cruising(6.0, -4.0), road.ahead(0.0));
+  ASSERT_EQ(braking.status, PlanStatus::kOk);
+  // A quarter of the 4.5 m stop: 1.125 m, 0.2 s, where 1 s of braking would reach 2 m/s.
+  EXPECT_NEAR(braking.response_time, 0.2, 0.02);
+  EXPECT_GT(braking.u.back(), 1.0);
 }
 
 TEST_P(Planner, ApexSpeedIsTheComfortableCorneringSpeed) {

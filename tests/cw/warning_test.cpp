@@ -53,16 +53,17 @@ void print(const std::vector<testing::ApproachStep>& steps) {
   }
 }
 
-// (a) 25 m/s (90 km/h) towards a 50 m radius curve, whose comfortable apex speed is about 14 m/s.
-TEST_F(WarningBehaviour, ConstantSpeedTooFastIsWarnedTwoToThreeSecondsBeforeTheCurve) {
+// (a) 25 m/s (90 km/h) towards a 50 m radius curve, whose comfortable apex speed is about 14 m/s:
+// the paper's 2-3 s, and the rider's 1 s response time on top (delayed-response preview).
+TEST_F(WarningBehaviour, ConstantSpeedTooFastIsWarnedThreeToFourSecondsBeforeTheCurve) {
   const auto steps = ride(planner_, warning_, curve_ahead(), 0.0, kCurveStart, 25.0, 0.0,
                           Rider::kHoldsAcceleration);
   if (::testing::Test::HasFailure() || std::getenv("ARAS_CW_PRINT")) print(steps);
   const auto* warned = first_warning(steps);
   ASSERT_NE(warned, nullptr) << "no warning before the curve";
   const double distance = kCurveStart - warned->s;
-  EXPECT_GE(warned->warning.time_to_curve, 2.0) << "warned only " << distance << " m before";
-  EXPECT_LE(warned->warning.time_to_curve, 3.0) << "warned already " << distance << " m before";
+  EXPECT_GE(warned->warning.time_to_curve, 3.0) << "warned only " << distance << " m before";
+  EXPECT_LE(warned->warning.time_to_curve, 4.0) << "warned already " << distance << " m before";
   EXPECT_NEAR(warned->warning.distance_to_curve, distance, 1.0);
   EXPECT_EQ(warned->warning.level, WarningLevel::kCautionary) << "CAUTIONARY comes first";
   bool imminent = false;
@@ -71,9 +72,9 @@ TEST_F(WarningBehaviour, ConstantSpeedTooFastIsWarnedTwoToThreeSecondsBeforeTheC
     if (to_curve >= 180.0) {
       EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << to_curve;
     }
-    // 150 to 90 m before, the curve is already inside the horizon (so "no warning" means
-    // something) and the plan still sees time to slow comfortably.
-    if (to_curve <= 150.0 && to_curve >= 90.0) {
+    // 150 to 110 m before, the curve is already inside the horizon (so "no warning" means
+    // something) and the plan still sees time to slow comfortably after the rider's response.
+    if (to_curve <= 150.0 && to_curve >= 110.0) {
       EXPECT_GE(step.plan.s.back() - step.plan.s.front(), to_curve + 20.0) << "at " << to_curve;
       EXPECT_EQ(step.warning.level, WarningLevel::kNone) << "warned at " << to_curve;
     }
@@ -99,10 +100,10 @@ TEST_F(WarningBehaviour, RiderAlreadySlowingAsThePreviewIsNotWarned) {
     EXPECT_EQ(step.warning.level, WarningLevel::kNone)
         << "warned " << kCurveStart - step.s << " m before the curve at a_x " << step.state.accel_x;
     const double distance = kCurveStart - step.s;
-    if (distance < 60.0 && distance > 40.0 && step.state.accel_x < -1.0)
+    if (distance < 110.0 && distance > 80.0 && step.state.accel_x < -0.5)
       slowing_where_warned = true;
   }
-  EXPECT_TRUE(slowing_where_warned) << "the rider should be braking 40-60 m before the curve";
+  EXPECT_TRUE(slowing_where_warned) << "the rider should be braking 80-110 m before the curve";
 }
 
 // (c) The warned rider starts doing what the preview says: the warning clears within 1 s.
@@ -244,11 +245,23 @@ TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSpeedsAhead) {
   EXPECT_EQ(level_for(21.4), WarningLevel::kNone);
   EXPECT_EQ(level_for(21.7), WarningLevel::kCautionary);
   EXPECT_EQ(level_for(23.5), WarningLevel::kCautionary) << "one level per step";
+  // Its risk index is on the initial jerk's scale: 37.5 % where it gives CAUTIONARY, 62.5 % where
+  // it gives IMMINENT (the thresholds' -3 and -5 m/s^3 over -8), as the HMI's intensities expect.
+  const auto risk_for = [](double speed) {
+    CurveWarning warning(WarningOptions{}, 4.0);
+    PreviewManoeuvre plan = three_node_plan({20.0, 15.0, 15.0});
+    plan.status = PlanStatus::kDegraded;
+    return warning.assess(plan, speed, curve_60_m_ahead()).risk_index;
+  };
+  EXPECT_NEAR(risk_for(std::sqrt(225.0 + 100.0 * 0.6 * 4.0)), 37.5, 1e-6);
+  EXPECT_NEAR(risk_for(std::sqrt(225.0 + 100.0 * 0.75 * 4.0)), 62.5, 1e-6);
 }
 
-// A preview that only eases the throttle (its acceleration after recommendation_time still >= 0)
-// asks nothing of the rider: however sharp its jerk, no warning.
-TEST(CurveWarningLogic, APreviewThatStillAcceleratesIsNoWarning) {
+// A preview that never asks for less than the present speed (a rider accelerating out of one
+// bend into a gentle next one, asked only to ease the throttle) has nothing to slow for: however
+// sharp its jerk, no warning. The same jerk towards a curve that asks for slowing is warned,
+// the rider's acceleration null or positive as it may be (paper 2.2).
+TEST(CurveWarningLogic, APreviewThatNeverSlowsBelowThePresentSpeedIsNoWarning) {
   CurveWarning warning(WarningOptions{}, 4.0);
   PreviewManoeuvre plan;
   plan.resize(3);
@@ -257,12 +270,15 @@ TEST(CurveWarningLogic, APreviewThatStillAcceleratesIsNoWarning) {
   plan.s = {0.0, 10.0, 20.0};
   plan.j_x = {-6.0, -6.0, -6.0};
   plan.a_x = {1.2, 0.3, 0.1};  // accelerating out of a bend, less so into the next
+  plan.u = {20.0, 20.4, 20.5};
   RoadAhead road;
   road.distance_to_next_curve = 15.0;
   EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kNone);
-  plan.a_x = {1.2, -0.6, -1.0};
-  EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kCautionary)
-      << "the same jerk into slowing down";
+  plan.u = {20.0, 19.8, 19.6};  // 0.4 m/s below: within min_slowing
+  EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kNone);
+  plan.u = {20.0, 19.6, 18.9};
+  EXPECT_EQ(warning.update(0.2, plan, 20.0, road).level, WarningLevel::kCautionary)
+      << "the same jerk and acceleration, and a curve to slow for";
 }
 
 TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {

@@ -23,13 +23,16 @@ double at_time(const PreviewManoeuvre& plan, const std::vector<double>& values, 
   return values[i - 1] + f * (values[i] - values[i - 1]);
 }
 
-// How much a slack must grow over its value at the plan's start (the measured state's), at the
-// plan's times in [from, to] [-].
+// How much a slack must grow over its value where the rider responds (the plan's response
+// time: what the state, held until then, already has), at the plan's times from `from` to `to`
+// after that point [-].
 double growth(const PreviewManoeuvre& plan, const std::vector<double>& slack, double from,
               double to) {
+  const double respond = plan.response_time;
+  const double base = at_time(plan, slack, respond);
   double most = 0.0;
-  for (std::size_t i = 1; i < plan.size() && plan.t[i] <= to; ++i) {
-    if (plan.t[i] >= from) most = std::max(most, slack[i] - slack[0]);
+  for (std::size_t i = 1; i < plan.size() && plan.t[i] <= respond + to; ++i) {
+    if (plan.t[i] >= respond + from) most = std::max(most, slack[i] - base);
   }
   return most;
 }
@@ -75,18 +78,25 @@ warning::LevelFilterOptions level_filter_options(const WarningOptions& o) {
 
 double initial_jerk(const PreviewManoeuvre& plan, double window) {
   if (plan.size() == 0) return 0.0;
-  if (window <= 0.0 || plan.size() < 2) return plan.j_x[0];
-  // Time average of the piecewise-linear j_x(t) over [0, window].
+  const double from = plan.response_time;
+  if (plan.size() < 2) return plan.j_x[0];
+  if (window <= 0.0) return at_time(plan, plan.j_x, from);
+  // Time average of the piecewise-linear j_x(t) over [from, from + window].
+  const double to = std::min(from + window, plan.t.back());
   double area = 0.0;
-  double covered = 0.0;
-  for (std::size_t i = 0; i + 1 < plan.size() && covered < window; ++i) {
-    const double dt = std::min(plan.t[i + 1] - plan.t[i], window - covered);
-    if (dt <= 0.0) continue;
-    const double slope = (plan.j_x[i + 1] - plan.j_x[i]) / (plan.t[i + 1] - plan.t[i]);
-    area += dt * (plan.j_x[i] + 0.5 * slope * dt);
-    covered += dt;
+  for (std::size_t i = 0; i + 1 < plan.size(); ++i) {
+    const double a = std::max(plan.t[i], from), b = std::min(plan.t[i + 1], to);
+    if (b <= a) continue;
+    area += 0.5 * (at_time(plan, plan.j_x, a) + at_time(plan, plan.j_x, b)) * (b - a);
   }
-  return covered > 0.0 ? area / covered : plan.j_x[0];
+  return to > from ? area / (to - from) : at_time(plan, plan.j_x, from);
+}
+
+std::size_t slowest_after_response(const PreviewManoeuvre& plan) {
+  std::size_t slowest = plan.size() - 1;
+  for (std::size_t i = plan.size(); i-- > 0;)
+    if (plan.t[i] >= plan.response_time && plan.u[i] <= plan.u[slowest]) slowest = i;
+  return slowest;
 }
 
 CurveWarning::CurveWarning(const WarningOptions& options, double comfortable_braking)
@@ -107,7 +117,7 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     return d;
   }
   d.initial_jerk = initial_jerk(plan, options_.jerk_window);
-  d.recommended_accel = at_time(plan, plan.a_x, options_.recommendation_time);
+  d.recommended_accel = at_time(plan, plan.a_x, plan.response_time + options_.recommendation_time);
   d.distance_to_curve = road.distance_to_next_curve;
   d.time_to_curve = d.distance_to_curve >= 0.0 ? d.distance_to_curve / std::max(speed, 0.1) : -1.0;
 
@@ -129,7 +139,15 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     // say what the curve allows.
     const double braking =
         braking_needed(plan, speed, options_.stale_lookahead_time * speed) / comfortable_braking_;
-    d.risk_index = 100.0 * std::clamp(braking, 0.0, 1.0);
+    // On the initial jerk's scale: the braking that gives CAUTIONARY has the cautionary jerk's
+    // risk, the one that gives IMMINENT the imminent jerk's, so that the HMI's intensities mean
+    // the same for a degraded plan.
+    const double equivalent_jerk =
+        options_.cautionary_jerk +
+        (braking - options_.stale_cautionary_braking) /
+            (options_.stale_imminent_braking - options_.stale_cautionary_braking) *
+            (options_.imminent_jerk - options_.cautionary_jerk);
+    d.risk_index = 100.0 * std::clamp(equivalent_jerk / options_.full_risk_jerk, 0.0, 1.0);
     const char* what =
         "preview degraded (%s): slowing to the last plan's speeds needs %.0f %% of comfortable "
         "braking";
@@ -156,22 +174,25 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     d.risk_index = 100.0;
     // The ellipse's left side is the squared norm of the accelerations over their limits.
     d.reason = format("the preview cannot stay inside tyre adherence (%.0f %% of its limit)",
-                      100.0 * std::sqrt(1.0 + adherence + plan.adherence_excess[0]));
+                      100.0 * std::sqrt(1.0 + adherence +
+                                        at_time(plan, plan.adherence_excess, plan.response_time)));
   } else if (lane > options_.imminent_lane_excess) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
     d.reason = format(
         "the preview cannot keep to the lane: %.2f m past its limit (the border less "
         "the lane margin)",
-        lane + plan.lane_excess[0]);
+        lane + at_time(plan, plan.lane_excess, plan.response_time));
   } else if (excess > options_.imminent_excess) {
     d.level = WarningLevel::kImminent;
     d.risk_index = 100.0;
     d.reason = format("the preview must leave the rider's envelope by %.2f within %.1f s", excess,
                       options_.excess_horizon);
-  } else if (d.recommended_accel >= 0.0) {
-    // The preview only eases the throttle (a rider accelerating out of one bend into the next):
-    // the warning is to slow down, and there is nothing to slow down for.
+  } else if (plan.u[slowest_after_response(plan)] >= speed - options_.min_slowing) {
+    // The preview never asks for less than the present speed (a rider accelerating out of one
+    // bend into a gentle next one, asked only to ease the throttle): holding the speed rides the
+    // road ahead, so there is no curve to slow down for. A rider holding or gaining speed
+    // towards a curve that needs slowing is warned (paper 2.2).
   } else {
     d.level = filter_.classify(d.initial_jerk, current);
     if (d.level != WarningLevel::kNone) {
@@ -218,6 +239,7 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
                               100.0 * options_.stale_plan_fraction));
   }
   WarningDecision d = judge(plan, speed, road, filter_.level());
+  if (d.level == WarningLevel::kNone) hold_episode(plan, speed, d);
   const WarningLevel judged = d.level;
   // A shifted old plan may raise the level but never lower it.
   d.level = filter_.update(now, judged, degraded);
@@ -228,12 +250,50 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
                (degraded ? " through a degraded preview" : " for the hold time") +
                (d.reason.empty() ? "" : "; " + d.reason);
   }
+  track_episode(plan, d.level);
   decision_ = std::move(d);
   return decision_;
 }
 
+void CurveWarning::hold_episode(const PreviewManoeuvre& plan, double speed,
+                                WarningDecision& d) const {
+  const bool raised =
+      filter_.level() == WarningLevel::kCautionary || filter_.level() == WarningLevel::kImminent;
+  const double distance = episode_until_ - plan.s.front();
+  const double target = episode_speed_ + options_.min_slowing;
+  if (!raised || distance <= 0.0 || speed <= target) return;
+  // The deceleration that takes the present speed down to the episode's by the end of its
+  // curve, against what the rider does now (the plan's first node is the measured state).
+  const double needed = (speed * speed - target * target) / (2.0 * distance);
+  if (-plan.a_x.front() >= needed) return;
+  d.level = WarningLevel::kCautionary;
+  d.reason = format(
+      "the curve it was raised for ends %.0f m ahead and the rider is not yet slowing for it "
+      "(%.1f m/s^2 needed)",
+      distance, needed);
+}
+
+void CurveWarning::track_episode(const PreviewManoeuvre& plan, WarningLevel level) {
+  if (level != WarningLevel::kCautionary && level != WarningLevel::kImminent) {
+    end_episode();
+    return;
+  }
+  // The curve a raised warning is about lies up to where the plan is slowest, at the speed it
+  // asks there; while raised, up to the farthest such point (an S-bend's second half) and down
+  // to the lowest such speed of its plans.
+  const std::size_t slowest = slowest_after_response(plan);
+  episode_until_ = std::max(episode_until_, plan.s[slowest]);
+  episode_speed_ = std::min(episode_speed_, plan.u[slowest]);
+}
+
+void CurveWarning::end_episode() {
+  episode_until_ = -std::numeric_limits<double>::infinity();
+  episode_speed_ = std::numeric_limits<double>::infinity();
+}
+
 const WarningDecision& CurveWarning::unavailable(const std::string& reason) {
   filter_.set_unavailable();
+  end_episode();
   decision_ = WarningDecision{};
   decision_.level = WarningLevel::kUnavailable;
   decision_.reason = reason;

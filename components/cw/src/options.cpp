@@ -40,6 +40,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   p.min_horizon = planner.number("min_horizon", 20.0, 2000.0);
   p.horizon_time = planner.number("horizon_time", 1.0, 60.0);
   p.max_step_time = planner.number("max_step_time", 0.01, 1.0);
+  p.response_time = planner.number("response_time", 0.0, 3.0);
   p.terminal_curvature_time = planner.number("terminal_curvature_time", 0.01, 10.0);
   p.envelope_use = planner.number("envelope_use", 0.5, 0.995);
   p.jerk_weight = planner.number("jerk_weight", 0.0, 100.0);
@@ -92,6 +93,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.imminent_adherence = warning.number("imminent_adherence", 1e-3, 10.0);
   w.imminent_lane_excess = warning.number("imminent_lane_excess", 1e-3, 10.0);
   w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
+  w.min_slowing = warning.number("min_slowing", 0.0, 10.0);
   w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
   w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);
   w.stale_plan_fraction = warning.number("stale_plan_fraction", 0.01, 1.0);

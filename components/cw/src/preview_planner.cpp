@@ -123,6 +123,7 @@ struct PreviewPlanner::Impl {
     const double jx = options.jerk_bound_factor * rider.jx_comfort;
     const double jpsi = options.jerk_bound_factor * rider.jpsi_comfort;
     const double recovery = std::max(options.recovery_time * state.speed, 2.0 * ds);
+    const double hold = response_distance(state);
 
     for (int k = 0; k < nodes; ++k) {
       const double d = k * ds;
@@ -144,6 +145,7 @@ struct PreviewPlanner::Impl {
       lo[kAccel] = -stage.friction.ax_max, hi[kAccel] = stage.friction.ax_max;
       lo[kHeading] = -options.max_heading, hi[kHeading] = options.max_heading;
       lo[kJerk] = -jx, hi[kJerk] = jx;
+      if (d < hold - 1e-9) lo[kJerk] = hi[kJerk] = 0.0;  // still reacting: a_x as it is
       lo[kYawJerk] = -jpsi, hi[kYawJerk] = jpsi;
       lo[kEnvelopeExcess] = 0.0, hi[kEnvelopeExcess] = 10.0;
       lo[kAdherenceExcess] = 0.0, hi[kAdherenceExcess] = 10.0;
@@ -195,6 +197,17 @@ struct PreviewPlanner::Impl {
     const double reachable = std::sqrt(
         std::max(0.0, state.speed * state.speed - 2.0 * 0.9 * stage.friction.ax_max * horizon));
     hiN[kSpeed] = std::clamp(std::max(beyond, reachable + 1.0), loN[kSpeed], hiN[kSpeed]);
+  }
+
+  // How far the rider travels keeping its present acceleration before it responds: the response
+  // time's, shortened for a braking rider to a quarter of its stopping distance, so that the held
+  // braking never takes the plan to a stop [m].
+  double response_distance(const VehicleState& state) const {
+    const double u = std::max(state.speed, 0.0);
+    const double d = options.response_time * u +
+                     0.5 * state.accel_x * options.response_time * options.response_time;
+    if (state.accel_x >= 0.0) return std::max(0.0, d);
+    return std::clamp(d, 0.0, 0.125 * u * u / -state.accel_x);  // a quarter of u^2 / 2 a
   }
 
   static std::array<double, kNodeStates> initial_state(const VehicleState& state) {
@@ -339,6 +352,12 @@ struct PreviewPlanner::Impl {
         nlp->point().x[static_cast<std::size_t>(i)] =
             i == kRoll || i == kRollRate ? measured[static_cast<std::size_t>(i)] : lo[i];
       }
+      // The nodes of the response: their jerk is fixed at 0 where the shifted plan had one.
+      const double* hi = nlp->data().upper.data();
+      for (int k = 0; k < nlp->dims().nodes; ++k) {
+        const auto at = static_cast<std::size_t>(k * kNodeVariables + kJerk);
+        if (lo[at] == hi[at]) nlp->point().x[at] = lo[at];
+      }
     } else {
       cold_start(state, road, ds);
     }
@@ -405,8 +424,19 @@ struct PreviewPlanner::Impl {
     } else {
       return fail(started);
     }
+    result.response_time = time_at(road.s + response_distance(state));
     result.solve_time = seconds_since(started);
     return result;
+  }
+
+  // The result's time at lane position `s`, interpolated between its nodes [s].
+  double time_at(double s) const {
+    const auto after = std::lower_bound(result.s.begin(), result.s.end(), s);
+    if (after == result.s.begin()) return 0.0;
+    if (after == result.s.end()) return result.t.back();
+    const auto i = static_cast<std::size_t>(after - result.s.begin());
+    const double f = (s - result.s[i - 1]) / (result.s[i] - result.s[i - 1]);
+    return result.t[i - 1] + f * (result.t[i] - result.t[i - 1]);
   }
 
   const PreviewManoeuvre& fail(std::chrono::steady_clock::time_point started) {

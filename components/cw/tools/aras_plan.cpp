@@ -126,6 +126,7 @@ Json write_plan(const aras::cw::CwOptions& o, const aras::cw::PreviewManoeuvre& 
   out["solve_ms"] = p.solve_time * 1e3;
   out["iterations"] = p.iterations;
   out["solved_by"] = p.solved_by;
+  out["response_time"] = p.response_time;
   out["profile"] = {{"name", o.rider.name},
                     {"ax_brake_max", o.rider.ax_brake_max},
                     {"ax_accel_max", o.rider.ax_accel_max},

@@ -1,5 +1,6 @@
 // The warning logic of paper 2.2: when the rider goes faster than the preview manoeuvre allows,
-// the plan's first seconds of longitudinal jerk turn sharply negative. The initial jerk is the risk
+// the plan's first seconds of longitudinal jerk after the rider's response (the delayed-response
+// preview, PlannerOptions::response_time) turn sharply negative. The initial jerk is the risk
 // measure of the shared warning-level filter (thresholds for CAUTIONARY and IMMINENT, hysteresis
 // and hold time against chattering). The warning is about what the rider must change, never about
 // where the rider already is: a rider already braking enough sees a positive initial jerk and no
@@ -14,6 +15,7 @@
 // vehicle has ridden past stale_plan_fraction of the last converged plan.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "aras/cw/types.hpp"
@@ -25,16 +27,20 @@ namespace aras::cw {
 using warning::WarningLevel;
 
 struct WarningOptions {
-  double jerk_window = 0.3;       // initial jerk = mean j_x over the plan's first [s] >= 0
+  // Initial jerk = mean j_x over this long from the plan's response time: the jerk the rider is
+  // asked for once it has reacted [s] >= 0.
+  double jerk_window = 0.3;
   double cautionary_jerk = -3.0;  // initial jerk at or below: CAUTIONARY [m/s^3] < 0
   double imminent_jerk = -5.0;    // initial jerk at or below: IMMINENT [m/s^3] < cautionary
   double hysteresis = 1.0;        // a level clears this far above its threshold [m/s^3] > 0
   double hold_time = 0.5;         // a raised level lasts at least this long [s] >= 0
-  // A plan whose envelope excess must grow by more than this (envelope units) over the measured
-  // state's, between excess_recovery_time and excess_horizon into the plan, is IMMINENT [-] > 0.
+  // A plan whose envelope excess must grow by more than this (envelope units) over the state's
+  // held to the plan's response time, between excess_recovery_time and excess_horizon after it,
+  // is IMMINENT [-] > 0.
   double imminent_excess = 0.05;
-  double excess_recovery_time = 0.5;  // the plan's first seconds are its way out of the state [s]
-  double excess_horizon = 3.0;        // how far ahead the excess is looked for [s] > recovery
+  // The plan's first seconds after the response are its way out of the state [s] >= 0.
+  double excess_recovery_time = 0.5;
+  double excess_horizon = 3.0;  // how far after the response the excess is looked for [s]
   // A plan whose adherence excess (in the ellipse's squared norm: 0.02 is 1 % past the limit) must
   // grow by more than this anywhere past the recovery time is IMMINENT: it cannot stay inside the
   // friction ellipse [-] > 0.
@@ -42,9 +48,13 @@ struct WarningOptions {
   // The same for the lane: a plan that must go this far past its limits (the margin kept clear of
   // the lane's border included) is IMMINENT [m] > 0.
   double imminent_lane_excess = 0.1;
-  double recommendation_time = 0.5;  // recommended acceleration: plan a_x this far ahead [s]
-  double full_risk_jerk = -8.0;      // initial jerk of a 100 % risk index [m/s^3] < imminent
-  double unavailable_after = 1.0;    // no converged plan for this long: UNAVAILABLE [s] >= 0
+  // Recommended acceleration: plan a_x this long after the plan's response time [s].
+  double recommendation_time = 0.5;
+  // The jerk warns only when the plan slows the rider below its present speed by more than this
+  // after the response time: a plan that only eases the throttle has no curve to slow for [m/s].
+  double min_slowing = 0.5;
+  double full_risk_jerk = -8.0;    // initial jerk of a 100 % risk index [m/s^3] < imminent
+  double unavailable_after = 1.0;  // no converged plan for this long: UNAVAILABLE [s] >= 0
   // Once the vehicle is this far along the last converged plan (fraction of its length), a
   // shifted copy of it is no plan: UNAVAILABLE [-] in (0, 1].
   double stale_plan_fraction = 0.5;
@@ -72,8 +82,13 @@ struct WarningDecision {
   std::string reason;
 };
 
-// Initial jerk of a plan: mean of j_x over its first `window` seconds (the first node for 0).
+// Initial jerk of a plan: mean of j_x over `window` seconds from its response time, the rider's
+// first action (at the response time itself for 0) [m/s^3].
 double initial_jerk(const PreviewManoeuvre& plan, double window);
+
+// The node of the plan's lowest speed from its response time on (the last of equals), for a
+// plan of at least one node [-].
+std::size_t slowest_after_response(const PreviewManoeuvre& plan);
 
 class CurveWarning {
  public:
@@ -99,6 +114,13 @@ class CurveWarning {
   // The level a plan calls for before hysteresis and hold, with `current` as the held level.
   WarningDecision judge(const PreviewManoeuvre& plan, double speed, const RoadAhead& road,
                         WarningLevel current) const;
+  // One warning per curve: a raised warning that the plan alone would clear stays CAUTIONARY
+  // while the curve it was raised for is ahead and the rider is neither down to the speed its
+  // plans asked there nor slowing enough to be by its end.
+  void hold_episode(const PreviewManoeuvre& plan, double speed, WarningDecision& d) const;
+  // Where the raised warning's curve ends and the speed asked there, from the decision made.
+  void track_episode(const PreviewManoeuvre& plan, WarningLevel level);
+  void end_episode();
 
   WarningOptions options_;
   double comfortable_braking_;  // [m/s^2]
@@ -107,6 +129,10 @@ class CurveWarning {
   // The last converged plan: when, and the stretch of lane it covered.
   double last_good_at_ = -1.0;                          // [s], -1 none yet
   double last_good_start_ = 0.0, last_good_end_ = 0.0;  // [m]
+  // The raised warning's curve lies up to here, the farthest slowest point of the plans since it
+  // was raised, -inf with none raised [m]; the lowest speed they asked there, inf none [m/s].
+  double episode_until_ = -std::numeric_limits<double>::infinity();
+  double episode_speed_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace aras::cw

@@ -37,6 +37,12 @@ struct PlannerOptions {
   double min_horizon = 250.0;  // [m] > 0
   double horizon_time = 8.0;   // [s] > 0
   double max_step_time = 0.1;  // travel time per collocation step at the current speed [s] > 0
+  // The delayed-response preview: the manoeuvre's first response_time keeps the rider's present
+  // longitudinal acceleration (j_x = 0 at those nodes), as a rider does until it has seen a
+  // warning and reacted, so that the plan asks whether a rider who starts acting only after
+  // reacting can still ride the road ahead comfortably. 0: the paper's preview, acting at once.
+  // A braking rider's hold is shortened to a quarter of its stopping distance [s] >= 0.
+  double response_time = 1.0;
   // The plan ends in a steady turn on the lane's mean curvature over this much travel before the
   // horizon's end, so that a jump in the road's curvature there does not ask for a jump in roll
   // [s] > 0.

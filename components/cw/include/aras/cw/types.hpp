@@ -56,7 +56,10 @@ struct PreviewManoeuvre {
   // Which solver's plan it is: "ipopt", "fast", "rti" (real-time iterations), or Ipopt's after
   // one of those failed ("fast, then ipopt", "rti, then ipopt"); empty when none converged [-].
   const char* solved_by = "";
-  double cost = 0.0;              // objective [s]-equivalent [-]
+  double cost = 0.0;  // objective [s]-equivalent [-]
+  // How long the plan's start keeps the present longitudinal acceleration (j_x = 0): the rider's
+  // response time, PlannerOptions::response_time; the rider's first action comes after it [s].
+  double response_time = 0.0;
   std::vector<double> s;          // arc length along the lane centre, s[0] = plan start [m]
   std::vector<double> t;          // time from the plan start [s]
   std::vector<double> u;          // speed [m/s]
