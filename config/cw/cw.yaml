@@ -94,9 +94,11 @@ warning:
   imminent_adherence: 0.02
   imminent_lane_excess: 0.1
   recommendation_time: 0.5  # recommended acceleration = plan a_x this long after the response [s]
-  # The jerk warns only when the plan slows the rider below its present speed by more than this
-  # after the response: a plan that only eases the throttle has nothing to slow for [m/s] 0-10.
+  # The jerk warns only when the plan slows the rider below its present speed by more than
+  # min_slowing [m/s] 0-10 after the response, braking at least min_braking [m/s^2] 0-10 by
+  # recommendation_time after it: a plan that only eases the throttle asks for no braking.
   min_slowing: 0.5
+  min_braking: 0.5
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]
   unavailable_after: 1.0    # no converged plan for this long: UNAVAILABLE [s]
   stale_plan_fraction: 0.5  # ridden past this much of the last converged plan: UNAVAILABLE [-]

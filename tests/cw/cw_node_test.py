@@ -42,7 +42,8 @@ def lockstep_approach(cw, feeder, clock, cw_args=(), rate=10):
     check(IMMINENT in levels, "no IMMINENT warning: %r" % levels[-20:])
     first = next(w for w in warnings if w["level"] in (CAUTIONARY, IMMINENT))
     check(first["level"] == CAUTIONARY, "CAUTIONARY first: %r" % first)
-    check(1.5 <= first["time_to_event"] <= 3.5,
+    # The paper's 2-3 s and the rider's 1 s response (planner.response_time) on top.
+    check(2.5 <= first["time_to_event"] <= 4.5,
           "first warning %.2f s before the curve" % first["time_to_event"])
     check(first["recommended_accel"] < 0, "advice is to slow down: %r" % first)
     for w in warnings:

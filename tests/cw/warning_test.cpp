@@ -257,11 +257,12 @@ TEST(CurveWarningLogic, DegradedPlanIsJudgedByTheBrakingToItsSpeedsAhead) {
   EXPECT_NEAR(risk_for(std::sqrt(225.0 + 100.0 * 0.75 * 4.0)), 62.5, 1e-6);
 }
 
-// A preview that never asks for less than the present speed (a rider accelerating out of one
-// bend into a gentle next one, asked only to ease the throttle) has nothing to slow for: however
-// sharp its jerk, no warning. The same jerk towards a curve that asks for slowing is warned,
-// the rider's acceleration null or positive as it may be (paper 2.2).
-TEST(CurveWarningLogic, APreviewThatNeverSlowsBelowThePresentSpeedIsNoWarning) {
+// The jerk warns of braking. A preview that never asks for less than the present speed (a
+// rider accelerating out of one bend into a gentle next one), or that only eases the throttle
+// half a second after the response (a curve still seconds away), asks for none: however sharp
+// its jerk, no warning. The same jerk from the same positive acceleration into braking for a
+// lower speed is warned: null or positive acceleration is no excuse (paper 2.2).
+TEST(CurveWarningLogic, APreviewThatAsksForNoBrakingIsNoWarning) {
   CurveWarning warning(WarningOptions{}, 4.0);
   PreviewManoeuvre plan;
   plan.resize(3);
@@ -275,10 +276,14 @@ TEST(CurveWarningLogic, APreviewThatNeverSlowsBelowThePresentSpeedIsNoWarning) {
   road.distance_to_next_curve = 15.0;
   EXPECT_EQ(warning.update(0.0, plan, 20.0, road).level, WarningLevel::kNone);
   plan.u = {20.0, 19.8, 19.6};  // 0.4 m/s below: within min_slowing
+  plan.a_x = {1.2, -0.6, -1.0};
   EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kNone);
   plan.u = {20.0, 19.6, 18.9};
-  EXPECT_EQ(warning.update(0.2, plan, 20.0, road).level, WarningLevel::kCautionary)
-      << "the same jerk and acceleration, and a curve to slow for";
+  plan.a_x = {1.2, -0.4, -1.0};  // -0.4 m/s^2 at 0.5 s: easing off, not yet braking
+  EXPECT_EQ(warning.update(0.2, plan, 20.0, road).level, WarningLevel::kNone);
+  plan.a_x = {1.2, -0.6, -1.0};
+  EXPECT_EQ(warning.update(0.3, plan, 20.0, road).level, WarningLevel::kCautionary)
+      << "the same jerk from +1.2 m/s^2 into braking for a lower speed";
 }
 
 TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {

@@ -92,11 +92,16 @@ def main():
         cw = [w for w in warnings if w["function"] == "curve_warning"]
         check(cw and all(w["need"] in ("needed", "not needed", "not judged") for w in cw),
               "curve warnings judged: %s" % [w["need"] for w in cw])
+        # One warning per curve: a warning that goes on inside its curve is no new onset.
         for log in (off, on):
             judged = [w for w in cw if w["log"] == log and w["need"] != "not judged"]
-            check(len(judged) >= 3, "%s: %d curve warnings judged" % (log, len(judged)))
-        check(any(w["need"] == "needed" and float(w["lead_time"]) >= 0.0 for w in cw
-                  if w["log"] == off), "a needed warning of the unwarned ride, with its lead")
+            check(len(judged) >= 1, "%s: %d curve warnings judged" % (log, len(judged)))
+        check(any(w["need"] == "needed" and w["verdict"] == "in time" and
+                  float(w["braking_point_lead"]) >= 1.0 for w in cw if w["log"] == off),
+              "a needed warning of the unwarned ride, in time before the braking point: %s"
+              % [(w["verdict"], w["braking_point_lead"]) for w in cw if w["log"] == off])
+        check(result.stdout.count("Curve warnings: ") == 2,
+              "the tool says each log's verdicts: " + result.stdout)
         curves = table(out, "curves.csv")
         by_log = {log: [c for c in curves if c["log"] == log] for log in (off, on)}
         check(len(by_log[off]) >= 3 and len(by_log[on]) >= 3, "the S-bends' curves")

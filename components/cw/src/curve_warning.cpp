@@ -188,11 +188,15 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     d.risk_index = 100.0;
     d.reason = format("the preview must leave the rider's envelope by %.2f within %.1f s", excess,
                       options_.excess_horizon);
-  } else if (plan.u[slowest_after_response(plan)] >= speed - options_.min_slowing) {
-    // The preview never asks for less than the present speed (a rider accelerating out of one
-    // bend into a gentle next one, asked only to ease the throttle): holding the speed rides the
-    // road ahead, so there is no curve to slow down for. A rider holding or gaining speed
-    // towards a curve that needs slowing is warned (paper 2.2).
+  } else if (plan.u[slowest_after_response(plan)] >= speed - options_.min_slowing ||
+             d.recommended_accel > -options_.min_braking) {
+    // The jerk warns of braking: the plan must slow the rider below its present speed and brake
+    // at min_braking or more within recommendation_time of the rider's response. A plan that
+    // only eases the throttle (out of one bend into a gentle next one, or back inside the
+    // envelope while accelerating in a bend, a curve still seconds away) asks for no braking,
+    // however sharp its jerk. A rider holding or gaining speed towards a curve that needs
+    // braking now is warned (paper 2.2): the plan held its acceleration through the response,
+    // and brakes after it.
   } else {
     d.level = filter_.classify(d.initial_jerk, current);
     if (d.level != WarningLevel::kNone) {
@@ -239,6 +243,9 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
                               100.0 * options_.stale_plan_fraction));
   }
   WarningDecision d = judge(plan, speed, road, filter_.level());
+  // Only a plan that raises the level itself says where the curve it is about ends.
+  const bool plan_raised =
+      d.level == WarningLevel::kCautionary || d.level == WarningLevel::kImminent;
   if (d.level == WarningLevel::kNone) hold_episode(plan, speed, d);
   const WarningLevel judged = d.level;
   // A shifted old plan may raise the level but never lower it.
@@ -250,7 +257,7 @@ const WarningDecision& CurveWarning::update(double now, const PreviewManoeuvre& 
                (degraded ? " through a degraded preview" : " for the hold time") +
                (d.reason.empty() ? "" : "; " + d.reason);
   }
-  track_episode(plan, d.level);
+  track_episode(plan, d.level, plan_raised);
   decision_ = std::move(d);
   return decision_;
 }
@@ -273,14 +280,17 @@ void CurveWarning::hold_episode(const PreviewManoeuvre& plan, double speed,
       distance, needed);
 }
 
-void CurveWarning::track_episode(const PreviewManoeuvre& plan, WarningLevel level) {
+void CurveWarning::track_episode(const PreviewManoeuvre& plan, WarningLevel level,
+                                 bool plan_raised) {
   if (level != WarningLevel::kCautionary && level != WarningLevel::kImminent) {
     end_episode();
     return;
   }
   // The curve a raised warning is about lies up to where the plan is slowest, at the speed it
-  // asks there; while raised, up to the farthest such point (an S-bend's second half) and down
-  // to the lowest such speed of its plans.
+  // asks there; while the plans raise it, up to the farthest such point (an S-bend's second
+  // half) and down to the lowest such speed. A level only held (the episode, the hold time) does
+  // not move it on: else a rider who never slows would be warned for every bend after as one.
+  if (!plan_raised) return;
   const std::size_t slowest = slowest_after_response(plan);
   episode_until_ = std::max(episode_until_, plan.s[slowest]);
   episode_speed_ = std::min(episode_speed_, plan.u[slowest]);

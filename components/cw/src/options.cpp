@@ -94,6 +94,7 @@ CwOptions load_cw_options(const ConfigNode& config, const std::string& profiles_
   w.imminent_lane_excess = warning.number("imminent_lane_excess", 1e-3, 10.0);
   w.recommendation_time = warning.number("recommendation_time", 0.0, 5.0);
   w.min_slowing = warning.number("min_slowing", 0.0, 10.0);
+  w.min_braking = warning.number("min_braking", 0.0, 10.0);
   w.full_risk_jerk = warning.number("full_risk_jerk", -100.0, -0.1);
   w.unavailable_after = warning.number("unavailable_after", 0.0, 60.0);
   w.stale_plan_fraction = warning.number("stale_plan_fraction", 0.01, 1.0);

@@ -50,9 +50,11 @@ struct WarningOptions {
   double imminent_lane_excess = 0.1;
   // Recommended acceleration: plan a_x this long after the plan's response time [s].
   double recommendation_time = 0.5;
-  // The jerk warns only when the plan slows the rider below its present speed by more than this
-  // after the response time: a plan that only eases the throttle has no curve to slow for [m/s].
+  // The jerk warns only when the plan slows the rider below its present speed by more than
+  // min_slowing after the response time, braking at least min_braking by recommendation_time
+  // after it: a plan that only eases the throttle asks for no braking [m/s], [m/s^2] >= 0.
   double min_slowing = 0.5;
+  double min_braking = 0.5;
   double full_risk_jerk = -8.0;    // initial jerk of a 100 % risk index [m/s^3] < imminent
   double unavailable_after = 1.0;  // no converged plan for this long: UNAVAILABLE [s] >= 0
   // Once the vehicle is this far along the last converged plan (fraction of its length), a
@@ -118,8 +120,9 @@ class CurveWarning {
   // while the curve it was raised for is ahead and the rider is neither down to the speed its
   // plans asked there nor slowing enough to be by its end.
   void hold_episode(const PreviewManoeuvre& plan, double speed, WarningDecision& d) const;
-  // Where the raised warning's curve ends and the speed asked there, from the decision made.
-  void track_episode(const PreviewManoeuvre& plan, WarningLevel level);
+  // Where the raised warning's curve ends and the speed asked there, from the decision made and
+  // whether the plan raised the level itself.
+  void track_episode(const PreviewManoeuvre& plan, WarningLevel level, bool plan_raised);
   void end_episode();
 
   WarningOptions options_;
