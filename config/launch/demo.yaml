@@ -17,6 +17,7 @@ variables:
   vehicle: "sport-tourer with rider (config/cw/cw.yaml vehicle, config/ridesim/plant.yaml)"
   rider_profile: "normal (config/cw/cw.yaml rider_profile)"
   dds_security: ""                              # DDS-Security: a directory deploy/dds-security made
+  cw_config: ${launch_dir}/../cw/cw.yaml        # the curve warning's file (planner, solver, warning)
 
 environment:
   ARAS_CLOCK: ${node_clock}
@@ -34,6 +35,7 @@ processes:
     args: [--set, "map=${map}"]
   cw:
     command: aras-cw
+    args: [--config, "${cw_config}"]
   speed_alert:
     command: aras-speed-alert
   fcw:

@@ -282,6 +282,10 @@ TEST(SolverStatistics, CountStatusesAndQuantiles) {
   EXPECT_NEAR(s.solve_max, 0.1, 1e-12);
   EXPECT_NEAR(s.solve_mean, 0.055, 1e-12);
   EXPECT_EQ(s.iterations_max, 9u);
+  EXPECT_NEAR(s.period, 0.1, 1e-12);
+  EXPECT_LE(s.over_period, 1u);  // 10 to 100 ms: at most the last, on the 0.1 s period
+  plans[4].solve_time = 0.15;
+  EXPECT_EQ(solver_statistics(plans).over_period, s.over_period + 1);
 }
 
 TEST(Report, NamesFalseAlarmsMissedCurvesAndTheResponse) {

@@ -316,6 +316,12 @@ SolverStatistics solver_statistics(const std::vector<PreviewPlan>& plans) {
     iterations += p.iterations;
     s.iterations_max = std::max(s.iterations_max, p.iterations);
   }
+  std::vector<double> gaps;
+  for (std::size_t i = 1; i < plans.size(); ++i) gaps.push_back(plans[i].time - plans[i - 1].time);
+  if (!gaps.empty()) {
+    s.period = runtime::percentile(gaps, 0.50);
+    for (const PreviewPlan& p : plans) s.over_period += p.solve_time > s.period;
+  }
   const double span = plans.back().time - plans.front().time;
   s.rate = span > 0.0 ? static_cast<double>(plans.size() - 1) / span : 0.0;
   for (const double t : times) s.solve_mean += t / static_cast<double>(times.size());

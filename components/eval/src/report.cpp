@@ -148,7 +148,8 @@ void write_ride_report(std::ostream& out, const Ride& ride, const RideEvaluation
         << " ms, p50 " << num(s.solve_p50 * 1e3, 1) << " ms, p95 " << num(s.solve_p95 * 1e3, 1)
         << " ms, p99 " << num(s.solve_p99 * 1e3, 1) << " ms, max " << num(s.solve_max * 1e3, 1)
         << " ms; iterations mean " << num(s.iterations_mean, 1) << ", max " << s.iterations_max
-        << ".\n";
+        << "; " << s.over_period << " solves longer than the " << num(s.period * 1e3, 0)
+        << " ms planning period.\n";
   }
 
   out << "\n### Deadline misses per subscription (each component's last health report)\n\n";
@@ -238,14 +239,14 @@ void write_curves_csv(std::ostream& out, const std::vector<Evaluated>& rides) {
 
 void write_solver_csv(std::ostream& out, const std::vector<Evaluated>& rides) {
   out << "log,setup,plans,ok,degraded,failed,rate,solve_mean,solve_p50,solve_p95,solve_p99,"
-         "solve_max,iterations_mean,iterations_max\n";
+         "solve_max,iterations_mean,iterations_max,period,over_period\n";
   for (const Evaluated& r : rides) {
     const SolverStatistics& s = r.evaluation.solver;
     out << field(r.ride.file) << "," << field(r.ride.setup()) << "," << s.plans << "," << s.ok
         << "," << s.degraded << "," << s.failed << "," << num(s.rate) << "," << num(s.solve_mean, 6)
         << "," << num(s.solve_p50, 6) << "," << num(s.solve_p95, 6) << "," << num(s.solve_p99, 6)
         << "," << num(s.solve_max, 6) << "," << num(s.iterations_mean, 2) << "," << s.iterations_max
-        << "\n";
+        << "," << num(s.period, 6) << "," << s.over_period << "\n";
   }
 }
 

@@ -119,6 +119,10 @@ struct SolverStatistics {
          solve_max = 0.0;            // [s]
   double iterations_mean = 0.0;      // [-]
   std::uint32_t iterations_max = 0;  // [-]
+  // The planning period as ridden (the median time between two plans) and the plans whose solve
+  // took longer: on the vehicle's clock, overruns [s], [-].
+  double period = 0.0;
+  std::size_t over_period = 0;
 };
 
 struct RideEvaluation {
