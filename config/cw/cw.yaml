@@ -8,11 +8,13 @@ node:
 rider_profile: normal
 
 planner:
-  # ipopt: the reference (Ipopt + MUMPS); fast: the structured interior point of the cw core, the
-  # same OCP at a cost linear in the nodes; rti: its real-time iterations, rti_iterations Newton
+  # fast: the structured interior point of the cw core, converged, the same OCP at a cost
+  # linear in the nodes (shipped: in the demo's whole chain on the wall clock its p99 is 17 ms
+  # where Ipopt's is 483 ms, components/cw/README.md); ipopt: the reference (Ipopt + MUMPS),
+  # the tests' too; rti: the structured solver's real-time iterations, rti_iterations Newton
   # steps per plan from the previous one (the first plan converges). Ipopt is the fallback of
-  # both when they fail.
-  solver: ipopt
+  # fast and rti when they fail.
+  solver: fast
   rti_iterations: 1         # [-] 1-20
   ipopt_fallback: true      # a failed fast or rti solve is solved again by Ipopt in the time left
   rate: 10.0                # plans per second, or as fast as the solver allows below it [Hz]

@@ -9,8 +9,10 @@ target_include_directories(cw_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/components/
 target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_unit_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
-# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
+# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
+# shipped_options.hpp.
 gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "ARAS_CW_SOLVER=fast")
 
@@ -56,8 +58,10 @@ target_compile_definitions(cw_road_sweep_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw"
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
 target_link_libraries(cw_road_sweep_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
-# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
+# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
+# shipped_options.hpp.
 gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
 
@@ -67,15 +71,21 @@ target_link_libraries(cw_calibration_tests PRIVATE aras_cw_core GTest::gtest_mai
 target_compile_definitions(cw_calibration_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_calibration_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
-# Once more with the structured interior point alone (no Ipopt fallback): shipped_options.hpp.
+gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
+# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
+# shipped_options.hpp.
 gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
 
-# In time on every kind of curve entry, by the evaluation's definition of the braking point.
+# In time on every kind of curve entry, by the evaluation's definition of the braking point;
+# Ipopt, the reference, and the structured interior point alone, the shipped solver.
 add_executable(cw_lead_time_tests lead_time_test.cpp)
 target_link_libraries(cw_lead_time_tests PRIVATE aras_cw_core aras_eval_core GTest::gtest_main)
 target_compile_definitions(cw_lead_time_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_lead_time_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
+gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")

@@ -63,7 +63,7 @@ TEST(CwOptions, ErrorsNameFileAndKey) {
   };
   EXPECT_EQ(error_loading(replace("nodes: 101", "nodes: 50")),
             "cw.yaml: planner.nodes: 50 is out of range [101, 1001]");
-  EXPECT_EQ(error_loading(replace("solver: ipopt", "solver: osqp")),
+  EXPECT_EQ(error_loading(replace("solver: fast", "solver: osqp")),
             "cw.yaml: planner.solver: 'osqp' is not one of ipopt, fast, rti");
   EXPECT_EQ(error_loading(replace("rti_iterations: 1", "rti_iterations: 0")),
             "cw.yaml: planner.rti_iterations: 0 is out of range [1, 20]");

@@ -10,12 +10,17 @@
 
 namespace aras::cw::testing {
 
-// ARAS_CW_SOLVER=fast runs a test binary's planner behaviour tests with the structured interior
-// point instead of the shipped solver, and without Ipopt's fallback, so that they judge it
-// alone: ctest registers each planner test binary once per solver (tests/cw/CMakeLists.txt).
+// ARAS_CW_SOLVER picks the solver a test binary's planner behaviour tests judge: ipopt, the
+// reference, or fast, the structured interior point alone (no Ipopt fallback); unset, the
+// shipped configuration's. ctest registers each planner test binary once per solver
+// (tests/cw/CMakeLists.txt).
 inline void apply_solver_under_test(CwOptions& options) {
   const char* solver = std::getenv("ARAS_CW_SOLVER");
-  if (solver == nullptr || std::string(solver) == "ipopt") return;
+  if (solver == nullptr) return;
+  if (std::string(solver) == "ipopt") {
+    options.planner.solver = OcpSolverKind::kIpopt;
+    return;
+  }
   if (std::string(solver) != "fast") throw std::invalid_argument("ARAS_CW_SOLVER: ipopt or fast");
   options.planner.solver = OcpSolverKind::kFast;
   options.planner.ipopt_fallback = false;
