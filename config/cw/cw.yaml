@@ -98,7 +98,8 @@ warning:
   recommendation_time: 0.5  # recommended acceleration = plan a_x this long after the response [s]
   # The jerk warns only when the plan slows the rider below its present speed by more than
   # min_slowing [m/s] 0-10 after the response, braking at least min_braking [m/s^2] 0-10 by
-  # recommendation_time after it: a plan that only eases the throttle asks for no braking.
+  # recommendation_time after it (later by the time a held acceleration takes to close at the
+  # cautionary jerk): a plan that only eases the throttle asks for no braking.
   min_slowing: 0.5
   min_braking: 0.5
   full_risk_jerk: -8.0      # initial jerk of a 100 % risk index [m/s^3]

@@ -3,11 +3,13 @@
 // warned between the reaction time (1 s) and 5 s before the curve's last comfortable braking
 // point (braking at 3 m/s^2 keeps u^2 |kappa| inside the envelope's lateral limit through the
 // whole curve, clothoids included), in one onset that lasts until the curve is behind; a rider
-// holding a speed the curve asks at most 0.8 of the envelope for is never warned. The planner is
-// the node's, planned every 0.1 s as the node plans; the leads are printed (the cw README's
-// table is made of them).
+// holding a speed the curve asks at most 0.8 of the envelope for is never warned; a rider
+// accelerating towards a curve, judged at its speed at the onset, is warned in time too. The
+// planner is the node's, planned every 0.1 s as the node plans; the leads are printed (the cw
+// README's table is made of them).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +36,8 @@ constexpr double kFalseAlarmUse = 0.8;       // [-]
 struct Entry {
   const char* kind;           // what the test name says
   std::vector<Curve> curves;  // from 0 m, the first at kFirstCurve
-  double speed;               // held [m/s]
+  double speed;               // held, or at the start when accelerating [m/s]
+  double accel = 0.0;         // held from the start [m/s^2]
 };
 
 void PrintTo(const Entry& e, std::ostream* os) { *os << e.kind << " at " << e.speed << " m/s"; }
@@ -64,18 +67,45 @@ class LeadTime : public ::testing::TestWithParam<Entry> {
     SyntheticRoad road;
     road.curves = e.curves;
     const auto points = curve_points(road);
+    // The curves' demand and last comfortable braking point for a rider at `u` [m/s] from `s0`
+    // [m] on, holding that speed.
+    const auto judge_at = [&](double u, double s0, Judged& j) {
+      j.demand = 0.0;
+      for (const auto& p : points)
+        if (p.distance >= s0)
+          j.demand = std::max(j.demand, u * u * std::abs(p.curvature) / ay_max());
+      const auto point =
+          eval::last_comfortable_braking_point(points, s0, u, ay_max(), kComfortableBraking);
+      j.braking_point = point ? *point : std::nan("");
+    };
     Judged out;
-    for (const auto& p : points)
-      out.demand = std::max(out.demand, e.speed * e.speed * std::abs(p.curvature) / ay_max());
-    const auto point =
-        eval::last_comfortable_braking_point(points, 0.0, e.speed, ay_max(), kComfortableBraking);
-    out.braking_point = point ? *point : std::nan("");
-    // From 8 s of travel before the braking point (or the first curve) to the curves' end.
-    const double from = std::max(0.0, (point ? *point : kFirstCurve) - 8.0 * e.speed);
+    judge_at(e.speed, 0.0, out);
+    // From 8 s of travel before the braking point (or the first curve) to the curves' end; an
+    // accelerating rider from 6 s before the first curve.
+    const double from =
+        e.accel != 0.0
+            ? kFirstCurve - 6.0 * e.speed
+            : std::max(0.0, (std::isnan(out.braking_point) ? kFirstCurve : out.braking_point) -
+                                8.0 * e.speed);
     planner_.reset();
     CurveWarning warning(options_.warning, options_.rider.ax_brake_max);
-    const auto steps = testing::ride(planner_, warning, road, from, points.back().distance, e.speed,
-                                     0.0, Rider::kHoldsAcceleration);
+    // An accelerating rider is followed to the first curve only: holding its acceleration into
+    // the curve it soon rides past adherence, where no plan converges.
+    const double until = e.accel != 0.0 ? kFirstCurve : points.back().distance;
+    const auto steps = testing::ride(planner_, warning, road, from, until, e.speed, e.accel,
+                                     Rider::kHoldsAcceleration);
+    // An accelerating rider is judged at the speed it has where the curves begin, or at the
+    // first onset: what it holds from there.
+    if (e.accel != 0.0) {
+      for (const auto& step : steps) {
+        const bool warned = step.warning.level == WarningLevel::kCautionary ||
+                            step.warning.level == WarningLevel::kImminent;
+        if (warned || step.s >= kFirstCurve) {
+          judge_at(step.state.speed, step.s, out);
+          break;
+        }
+      }
+    }
     bool raised = false;
     out.lead = std::nan("");
     for (const auto& step : steps) {
@@ -83,8 +113,8 @@ class LeadTime : public ::testing::TestWithParam<Entry> {
                        step.warning.level == WarningLevel::kImminent;
       if (now && !raised) {
         ++out.onsets;
-        if (out.onsets == 1 && point) out.lead = (*point - step.s) / e.speed;
-        if (out.onsets == 1 && !point) out.lead = (kFirstCurve - step.s) / e.speed;
+        const double to = std::isnan(out.braking_point) ? kFirstCurve : out.braking_point;
+        if (out.onsets == 1) out.lead = (to - step.s) / step.state.speed;
       }
       if (now != raised && std::getenv("ARAS_LEAD_DEBUG"))
         std::printf("  %s at s %.1f (%.1f m/s): %s\n", now ? "raised" : "cleared", step.s,
@@ -150,7 +180,9 @@ INSTANTIATE_TEST_SUITE_P(
         Entry{"40 m clothoid into R 400 m", {curve(400, 40, 150)}, 38},
         Entry{"40 m clothoid into R 300 m", {curve(300, 40, 150)}, 40},
         Entry{"straight into R 120 m, little asked", {curve(120, 0)}, 16},
-        Entry{"40 m clothoid into R 60 m, little asked", {curve(60, 40)}, 12}),
+        Entry{"40 m clothoid into R 60 m, little asked", {curve(60, 40)}, 12},
+        Entry{"straight into R 50 m, accelerating at 1 m/s^2", {curve(50, 0)}, 14, 1.0},
+        Entry{"40 m clothoid into R 50 m, accelerating at 2 m/s^2", {curve(50, 40)}, 12, 2.0}),
     [](const auto& param_info) {
       std::string name = param_info.param.kind;
       for (char& c : name)

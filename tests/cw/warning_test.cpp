@@ -279,7 +279,8 @@ TEST(CurveWarningLogic, APreviewThatAsksForNoBrakingIsNoWarning) {
   plan.a_x = {1.2, -0.6, -1.0};
   EXPECT_EQ(warning.update(0.1, plan, 20.0, road).level, WarningLevel::kNone);
   plan.u = {20.0, 19.6, 18.9};
-  plan.a_x = {1.2, -0.4, -1.0};  // -0.4 m/s^2 at 0.5 s: easing off, not yet braking
+  // At 0.9 s (0.5 s, and 0.4 s to take back +1.2 m/s^2 at 3 m/s^3) -0.32 m/s^2: easing off.
+  plan.a_x = {1.2, 0.0, -0.4};
   EXPECT_EQ(warning.update(0.2, plan, 20.0, road).level, WarningLevel::kNone);
   plan.a_x = {1.2, -0.6, -1.0};
   EXPECT_EQ(warning.update(0.3, plan, 20.0, road).level, WarningLevel::kCautionary)
@@ -294,7 +295,8 @@ TEST(CurveWarningLogic, HysteresisAndHoldKeepTheLevelFromChattering) {
   plan.status = PlanStatus::kOk;
   plan.t = {0.0, 1.0};
   plan.s = {0.0, 20.0};
-  plan.a_x = {-1.0, -1.0};  // slowing down for the curve
+  plan.a_x = {-1.0, -1.0};  // slowing down for the curve, enough for it: no episode to hold
+  plan.u = {20.0, 19.0};
   RoadAhead road;
   road.distance_to_next_curve = 15.0;
   auto level_at = [&](double now, double jerk) {

@@ -94,8 +94,12 @@ double initial_jerk(const PreviewManoeuvre& plan, double window) {
 
 std::size_t slowest_after_response(const PreviewManoeuvre& plan) {
   std::size_t slowest = plan.size() - 1;
-  for (std::size_t i = plan.size(); i-- > 0;)
-    if (plan.t[i] >= plan.response_time && plan.u[i] <= plan.u[slowest]) slowest = i;
+  bool found = false;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (plan.t[i] < plan.response_time || (found && plan.u[i] > plan.u[slowest])) continue;
+    slowest = i;
+    found = true;
+  }
   return slowest;
 }
 
@@ -106,6 +110,16 @@ CurveWarning::CurveWarning(const WarningOptions& options, double comfortable_bra
   if (!(comfortable_braking > 0.0)) {
     throw std::invalid_argument("curve warning: the comfortable braking must be > 0");
   }
+}
+
+bool CurveWarning::brakes_soon(const PreviewManoeuvre& plan) const {
+  // Soon: recommendation_time after the response, and after the time an accelerating rider
+  // takes to close the throttle at the cautionary jerk, so that a rider gaining speed is not
+  // let off for the acceleration it must first take back.
+  const double held = std::max(0.0, at_time(plan, plan.a_x, plan.response_time));
+  const double by =
+      plan.response_time + options_.recommendation_time + held / -options_.cautionary_jerk;
+  return at_time(plan, plan.a_x, by) <= -options_.min_braking;
 }
 
 WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
@@ -189,14 +203,14 @@ WarningDecision CurveWarning::judge(const PreviewManoeuvre& plan, double speed,
     d.reason = format("the preview must leave the rider's envelope by %.2f within %.1f s", excess,
                       options_.excess_horizon);
   } else if (plan.u[slowest_after_response(plan)] >= speed - options_.min_slowing ||
-             d.recommended_accel > -options_.min_braking) {
+             !brakes_soon(plan)) {
     // The jerk warns of braking: the plan must slow the rider below its present speed and brake
-    // at min_braking or more within recommendation_time of the rider's response. A plan that
-    // only eases the throttle (out of one bend into a gentle next one, or back inside the
-    // envelope while accelerating in a bend, a curve still seconds away) asks for no braking,
-    // however sharp its jerk. A rider holding or gaining speed towards a curve that needs
-    // braking now is warned (paper 2.2): the plan held its acceleration through the response,
-    // and brakes after it.
+    // at min_braking or more soon after the rider's response. A plan that only eases the
+    // throttle (out of one bend into a gentle next one, or back inside the envelope while
+    // accelerating in a bend, a curve still seconds away) asks for no braking, however sharp
+    // its jerk. A rider holding or gaining speed towards a curve that needs braking now is
+    // warned (paper 2.2): the plan held its acceleration through the response, and brakes after
+    // it.
   } else {
     d.level = filter_.classify(d.initial_jerk, current);
     if (d.level != WarningLevel::kNone) {
@@ -266,6 +280,7 @@ void CurveWarning::hold_episode(const PreviewManoeuvre& plan, double speed,
                                 WarningDecision& d) const {
   const bool raised =
       filter_.level() == WarningLevel::kCautionary || filter_.level() == WarningLevel::kImminent;
+  if (speed < options_.min_speed) return;  // manoeuvring: NONE, "does not judge"
   const double distance = episode_until_ - plan.s.front();
   const double target = episode_speed_ + options_.min_slowing;
   if (!raised || distance <= 0.0 || speed <= target) return;
@@ -291,6 +306,8 @@ void CurveWarning::track_episode(const PreviewManoeuvre& plan, WarningLevel leve
   // half) and down to the lowest such speed. A level only held (the episode, the hold time) does
   // not move it on: else a rider who never slows would be warned for every bend after as one.
   if (!plan_raised) return;
+  // Past the curve it was about, a warning the plans go on raising is about the next one.
+  if (plan.s.front() > episode_until_) end_episode();
   const std::size_t slowest = slowest_after_response(plan);
   episode_until_ = std::max(episode_until_, plan.s[slowest]);
   episode_speed_ = std::min(episode_speed_, plan.u[slowest]);

@@ -44,6 +44,7 @@ void move_plan(const PreviewManoeuvre& from, double s, PreviewManoeuvre& to) {
   }
   const double t0 = to.t[0];
   for (double& t : to.t) t -= t0;
+  to.response_time = std::max(0.0, from.response_time - t0);  // what is left of the hold
   to.s[0] = std::max(to.s[0], std::min(s, to.s[1]));
 }
 

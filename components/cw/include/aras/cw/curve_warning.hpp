@@ -52,7 +52,8 @@ struct WarningOptions {
   double recommendation_time = 0.5;
   // The jerk warns only when the plan slows the rider below its present speed by more than
   // min_slowing after the response time, braking at least min_braking by recommendation_time
-  // after it: a plan that only eases the throttle asks for no braking [m/s], [m/s^2] >= 0.
+  // after it (later by the time a held acceleration takes to close at the cautionary jerk): a
+  // plan that only eases the throttle asks for no braking [m/s], [m/s^2] >= 0.
   double min_slowing = 0.5;
   double min_braking = 0.5;
   double full_risk_jerk = -8.0;    // initial jerk of a 100 % risk index [m/s^3] < imminent
@@ -116,6 +117,8 @@ class CurveWarning {
   // The level a plan calls for before hysteresis and hold, with `current` as the held level.
   WarningDecision judge(const PreviewManoeuvre& plan, double speed, const RoadAhead& road,
                         WarningLevel current) const;
+  // The plan brakes at min_braking or more soon after its response (see the definition).
+  bool brakes_soon(const PreviewManoeuvre& plan) const;
   // One warning per curve: a raised warning that the plan alone would clear stays CAUTIONARY
   // while the curve it was raised for is ahead and the rider is neither down to the speed its
   // plans asked there nor slowing enough to be by its end.
