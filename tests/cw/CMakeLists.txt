@@ -1,5 +1,16 @@
 find_package(benchmark REQUIRED)
 
+# A planner test binary's tests, once with Ipopt, the reference, and once more, prefixed
+# "fast_solver.", with the structured interior point alone (no Ipopt fallback):
+# shipped_options.hpp. TIMEOUT [s] per test.
+function(aras_cw_planner_tests binary timeout)
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout}
+                       ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
+                       PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "ARAS_CW_SOLVER=fast")
+endfunction()
+
+
 add_executable(cw_unit_tests nlp_derivatives_test.cpp kkt_factor_test.cpp planner_test.cpp
                              warning_test.cpp options_test.cpp step_test.cpp rider_states_test.cpp)
 target_link_libraries(cw_unit_tests PRIVATE aras_cw_core Eigen3::Eigen PkgConfig::IPOPT
@@ -9,12 +20,7 @@ target_include_directories(cw_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/components/
 target_compile_definitions(cw_unit_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_unit_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
-                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
-# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
-# shipped_options.hpp.
-gtest_discover_tests(cw_unit_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
-                     PROPERTIES TIMEOUT 300 ENVIRONMENT "ARAS_CW_SOLVER=fast")
+aras_cw_planner_tests(cw_unit_tests 300)
 
 # Its own binary: it replaces operator new to count the planner's allocations.
 add_executable(cw_allocation_tests allocation_test.cpp)
@@ -58,12 +64,7 @@ target_compile_definitions(cw_road_sweep_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw"
   ARAS_TEST_ROADS_DIR="${CMAKE_SOURCE_DIR}/tests/data/roads")
 target_link_libraries(cw_road_sweep_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
-# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
-# shipped_options.hpp.
-gtest_discover_tests(cw_road_sweep_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
+aras_cw_planner_tests(cw_road_sweep_tests 600)
 
 # The calibration across speeds, radii and entry clothoids: long, so its own binary.
 add_executable(cw_calibration_tests calibration_test.cpp)
@@ -71,12 +72,7 @@ target_link_libraries(cw_calibration_tests PRIVATE aras_cw_core GTest::gtest_mai
 target_compile_definitions(cw_calibration_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_calibration_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
-# Ipopt, the reference; once more the structured interior point alone (no Ipopt fallback):
-# shipped_options.hpp.
-gtest_discover_tests(cw_calibration_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
+aras_cw_planner_tests(cw_calibration_tests 600)
 
 # In time on every kind of curve entry, by the evaluation's definition of the braking point;
 # Ipopt, the reference, and the structured interior point alone, the shipped solver.
@@ -85,7 +81,4 @@ target_link_libraries(cw_lead_time_tests PRIVATE aras_cw_core aras_eval_core GTe
 target_compile_definitions(cw_lead_time_tests PRIVATE
   ARAS_CW_CONFIG_DIR="${ARAS_SOURCE_CONFIG_DIR}/cw")
 target_link_libraries(cw_lead_time_tests PRIVATE aras_warnings)
-gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "ARAS_CW_SOLVER=ipopt")
-gtest_discover_tests(cw_lead_time_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "fast_solver."
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "ARAS_CW_SOLVER=fast")
+aras_cw_planner_tests(cw_lead_time_tests 600)
